@@ -1,0 +1,29 @@
+# torchgrow: grow a modular spiking controller (thesis 5.6). Compose with
+#   python scripts/grow.py body=biped neuron=sadm placement=free
+defaults:
+  - body: biped
+  - neuron: sadm
+  - placement: free
+  - es: default
+  - _self_
+
+seed: 0          # seeds the one torch.Generator every random draw comes from
+device: cpu      # cpu or cuda: the same code runs on both
+quiet: false     # true: no per-module lines on the console
+
+growth:
+  module_sizes: [2, 2, 3]   # neurons per module, in order (Fig. 6-10's 2:2:3)
+  max_modules: null         # null: as many as module_sizes lists (10 if it is empty)
+  default_size: 2           # size of modules past the end of module_sizes
+  generations: 50           # generations per module at most (6.5)
+  patience: 2               # stop after this many modules in a row bring no gain
+  module_patience: null     # stop a module after this many generations without gain
+
+hydra:
+  run:
+    dir: runs/${now:%Y-%m-%d_%H-%M-%S}
+  sweep:
+    dir: multirun/${now:%Y-%m-%d_%H-%M-%S}
+    subdir: ${hydra.job.num}
+  job:
+    chdir: false

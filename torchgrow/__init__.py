@@ -1,0 +1,51 @@
+"""torchgrow: incremental modular growth of spiking neural controllers on PyTorch.
+
+Implements the method of "The Evolution of Modular Artificial Neural Networks"
+(chapters 5-8): modules of recurrent spiking neurons are added one at a time,
+only the newest evolved by a (mu + lambda) ES, earlier ones frozen.
+"""
+
+from torchgrow.bodies import BODIES, Biped, Body, make_body
+from torchgrow.config import ConfigError, Settings, validate
+from torchgrow.engine import FitnessError, evaluate, simulate, simulate_network
+from torchgrow.es import ESState, MuPlusLambda
+from torchgrow.genome import GenomeSpec, Population
+from torchgrow.growth import GrowthResult, grow_network
+from torchgrow.io import NetworkFileError, load_network, save_network
+from torchgrow.module import GrowthModule
+from torchgrow.network import ModularNetwork
+from torchgrow.neurons import NEURONS, get_neuron
+from torchgrow.placement import PLACEMENTS, Placement
+from torchgrow.run import grow
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "BODIES",
+    "NEURONS",
+    "PLACEMENTS",
+    "Biped",
+    "Body",
+    "ConfigError",
+    "ESState",
+    "FitnessError",
+    "GenomeSpec",
+    "GrowthModule",
+    "GrowthResult",
+    "ModularNetwork",
+    "MuPlusLambda",
+    "NetworkFileError",
+    "Placement",
+    "Population",
+    "Settings",
+    "evaluate",
+    "get_neuron",
+    "grow",
+    "grow_network",
+    "load_network",
+    "make_body",
+    "save_network",
+    "simulate",
+    "simulate_network",
+    "validate",
+]

@@ -1,0 +1,21 @@
+"""Bodies: batched robots and environments, and a registry by name (thesis 5.4, 5.5)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+from torchgrow.bodies.base import Body, Rollout
+from torchgrow.bodies.legged import ACTUATORS, Actuator, Biped, walk_max_fitness
+
+BODIES: dict[str, Callable[..., Body]] = {"biped": Biped}
+
+
+def make_body(name: str, **settings: Any) -> Body:
+    """Build the body registered as ``name``; the error lists the registered names."""
+    if name not in BODIES:
+        raise KeyError(f"unknown body {name!r}; expected one of: {', '.join(BODIES)}")
+    return BODIES[name](**settings)
+
+
+__all__ = ["ACTUATORS", "BODIES", "Actuator", "Biped", "Body", "Rollout", "make_body", "walk_max_fitness"]

@@ -1,0 +1,196 @@
+"""Config validation: turn a composed Hydra config into checked settings (thesis 5.3-5.6).
+
+Every value is checked before any work starts; a bad one raises ``ConfigError``
+whose message names the key, the value and what is allowed.  The groups are
+``body`` (registry in ``torchgrow.bodies``), ``neuron`` (``torchgrow.neurons``:
+``name`` plus an initial range per parameter, inside the parameter's bounds),
+``placement`` (``free``, ``rear``, ``front``), ``es`` (``MuPlusLambda``) and
+``growth`` (the module plan and stopping rules).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields
+from typing import Any
+
+from omegaconf import DictConfig, OmegaConf
+
+from torchgrow.bodies import BODIES, Body, make_body
+from torchgrow.es import MuPlusLambda
+from torchgrow.neurons import NEURONS, NeuronModel
+from torchgrow.placement import PLACEMENTS, Placement
+
+
+class ConfigError(ValueError):
+    """A config value is missing, unknown, of the wrong type or out of range."""
+
+
+@dataclass(frozen=True)
+class GrowthPlan:
+    """The module plan and stopping rules of the growth loop (thesis 5.6, 6.5)."""
+
+    module_sizes: tuple[int, ...] = (2, 2, 3)
+    max_modules: int | None = None
+    default_size: int = 2
+    generations: int = 50
+    patience: int = 2
+    module_patience: int | None = None
+
+    def size_of(self, index: int) -> int:
+        """Neurons in module ``index`` (0-based): the planned size, else ``default_size``."""
+        return self.module_sizes[index] if index < len(self.module_sizes) else self.default_size
+
+    @property
+    def n_modules(self) -> int:
+        """How many modules the plan allows at most."""
+        if self.max_modules is not None:
+            return self.max_modules
+        return len(self.module_sizes) or 10
+
+
+@dataclass(frozen=True)
+class Settings:
+    """A validated run configuration with its objects built."""
+
+    body: Body
+    neuron: NeuronModel
+    init_ranges: dict[str, tuple[float, float]]
+    placement: Placement
+    es: MuPlusLambda
+    growth: GrowthPlan
+    seed: int
+    device: str
+    quiet: bool
+
+
+def _container(cfg: DictConfig | dict, key: str) -> dict[str, Any]:
+    node = cfg.get(key) if isinstance(cfg, dict) else OmegaConf.select(cfg, key)
+    if node is None:
+        raise ConfigError(f"config group '{key}' is missing")
+    data = OmegaConf.to_container(node, resolve=True) if isinstance(node, DictConfig) else dict(node)
+    if not isinstance(data, dict):
+        raise ConfigError(f"'{key}' must be a mapping, got {data!r}")
+    return data
+
+
+def _int(key: str, value: Any, *, low: int, allow_none: bool = False) -> int | None:
+    if value is None and allow_none:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise ConfigError(f"{key}={value!r}: expected an integer >= {low}")
+    if value < low:
+        raise ConfigError(f"{key}={value}: must be >= {low}")
+    return value
+
+
+def _real(key: str, value: Any, *, low: float, high: float) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise ConfigError(f"{key}={value!r}: expected a number in [{low:g}, {high:g}]")
+    if not low <= value <= high:
+        raise ConfigError(f"{key}={value}: must be in [{low:g}, {high:g}]")
+    return float(value)
+
+
+def _unknown(group: str, data: dict[str, Any], allowed: set[str]) -> None:
+    extra = sorted(set(data) - allowed)
+    if extra:
+        raise ConfigError(f"unknown key {group}.{extra[0]}; {group} accepts: {', '.join(sorted(allowed))}")
+
+
+def _body(data: dict[str, Any]) -> Body:
+    name = data.pop("name", None)
+    if name not in BODIES:
+        raise ConfigError(f"body.name={name!r}: unknown body; expected one of: {', '.join(BODIES)}")
+    try:
+        return make_body(name, **data)
+    except TypeError as err:
+        raise ConfigError(f"body {name!r}: {err}") from None
+    except ValueError as err:
+        raise ConfigError(f"body {name!r}: {err}") from None
+
+
+def _neuron(data: dict[str, Any]) -> tuple[NeuronModel, dict[str, tuple[float, float]]]:
+    name = data.pop("name", None)
+    if name not in NEURONS:
+        raise ConfigError(f"neuron.name={name!r}: unknown neuron model; expected one of: {', '.join(NEURONS)}")
+    model = NEURONS[name]
+    _unknown("neuron", {**data, "name": name}, {"name", *(p.name for p in model.params)})
+    ranges: dict[str, tuple[float, float]] = {}
+    for spec in model.params:
+        value = data.get(spec.name, list(spec.init))
+        pair = [value, value] if isinstance(value, (int, float)) and not isinstance(value, bool) else value
+        if not isinstance(pair, list) or len(pair) != 2:
+            raise ConfigError(f"neuron.{spec.name}={value!r}: expected a number or a range [low, high]")
+        lo, hi = (_real(f"neuron.{spec.name}", v, low=-math.inf, high=math.inf) for v in pair)
+        b_lo, b_hi = spec.bounds
+        inside = b_lo <= lo <= hi and (hi < b_hi if spec.upper_open else hi <= b_hi)
+        if not inside:
+            raise ConfigError(
+                f"neuron.{spec.name}={value!r}: {spec.name} must be in {spec.describe_bounds()}"
+                + (" with low <= high" if lo > hi else "")
+            )
+        ranges[spec.name] = (lo, hi)
+    return model, ranges
+
+
+def _es(data: dict[str, Any]) -> MuPlusLambda:
+    allowed = {f.name for f in fields(MuPlusLambda)}
+    _unknown("es", data, allowed)
+    mu = _int("es.mu", data.get("mu", 100), low=1)
+    lam = _int("es.lam", data.get("lam", 600), low=1)
+    probs = {
+        k: _real(f"es.{k}", data[k], low=0.0, high=1.0)
+        for k in ("crossover_p", "mutation_p", "status_flip_p", "status_init_p")
+        if k in data
+    }
+    sigma = _real("es.sigma", data.get("sigma", 0.05), low=0.0, high=math.inf)
+    return MuPlusLambda(mu=mu, lam=lam, sigma=sigma, **probs)
+
+
+def _growth(data: dict[str, Any]) -> GrowthPlan:
+    allowed = {f.name for f in fields(GrowthPlan)}
+    _unknown("growth", data, allowed)
+    sizes = data.get("module_sizes", [2, 2, 3])
+    if not isinstance(sizes, list):
+        raise ConfigError(f"growth.module_sizes={sizes!r}: expected a list of module sizes, e.g. [2, 2, 3]")
+    for i, s in enumerate(sizes):
+        _int(f"growth.module_sizes[{i}]", s, low=1)
+    return GrowthPlan(
+        module_sizes=tuple(sizes),
+        max_modules=_int("growth.max_modules", data.get("max_modules"), low=1, allow_none=True),
+        default_size=_int("growth.default_size", data.get("default_size", 2), low=1),
+        generations=_int("growth.generations", data.get("generations", 50), low=0),
+        patience=_int("growth.patience", data.get("patience", 2), low=1),
+        module_patience=_int("growth.module_patience", data.get("module_patience"), low=1, allow_none=True),
+    )
+
+
+def validate(cfg: DictConfig | dict) -> Settings:
+    """Check a composed config and build its objects; raise ``ConfigError`` on any bad value."""
+    top = {"body", "neuron", "placement", "es", "growth", "seed", "device", "quiet", "hydra"}
+    keys = set(cfg.keys())
+    _unknown("config", {k: None for k in keys}, top)
+    body = _body(_container(cfg, "body"))
+    model, ranges = _neuron(_container(cfg, "neuron"))
+    pl = _container(cfg, "placement")
+    _unknown("placement", pl, {"name"})
+    if pl.get("name") not in PLACEMENTS:
+        raise ConfigError(
+            f"placement.name={pl.get('name')!r}: unknown placement; expected one of: {', '.join(PLACEMENTS)}"
+        )
+    es = _es(_container(cfg, "es"))
+    growth = _growth(_container(cfg, "growth"))
+    seed = _int("seed", cfg.get("seed", 0), low=0)
+    device = cfg.get("device", "cpu")
+    if not isinstance(device, str) or not (device == "cpu" or device.startswith("cuda")):
+        raise ConfigError(f"device={device!r}: expected 'cpu' or 'cuda' (or 'cuda:N')")
+    if device.startswith("cuda"):
+        import torch
+
+        if not torch.cuda.is_available():
+            raise ConfigError(f"device={device!r}: CUDA is not available on this machine; use device=cpu")
+    quiet = cfg.get("quiet", False)
+    if not isinstance(quiet, bool):
+        raise ConfigError(f"quiet={quiet!r}: expected true or false")
+    return Settings(body, model, ranges, Placement(pl["name"]), es, growth, seed, device, quiet)  # type: ignore[arg-type]

@@ -1,0 +1,223 @@
+"""Network files: a versioned, human-readable JSON format (thesis appendix E "Save Network").
+
+A file describes the whole network, neuron by neuron and connection by
+connection, so it can be read (and diffed) as text and loaded without
+unpickling anything::
+
+    {"format": "torchgrow-network", "version": 1,
+     "neuron": "sadm", "n_sensors": 0, "outputs": [0, 1],
+     "placement": "free", "body": {...}, "meta": {...},
+     "modules": [{"id": 1, "start": 0, "size": 2, "n_sensors": 0,
+                  "neurons": [{"id": 0, "T": -1.2, "P": 0.4, "alpha": 0.7}, ...],
+                  "inputs":  [{"to": 0, "from": "n1", "weight": 0.31, "on": true}, ...],
+                  "drives":  [{"to": 0, "from": 2, "weight": -0.12, "on": false}, ...]}]}
+
+``inputs`` lists every connection the placement permitted into the module's
+neurons (``from`` is ``"sK"`` for sensor K or ``"nK"`` for neuron K), ``drives``
+every permitted connection from the module into an earlier neuron; ``on`` is the
+status gene.  Floats are written with enough digits to round-trip the float32
+tensors exactly, so a loaded network simulates to the same fitness.
+
+Loading validates the format tag and version, every key, id and shape, that
+values are finite and inside their parameter's bounds, and raises
+``NetworkFileError`` naming the file and what is wrong.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from torchgrow.module import GrowthModule
+from torchgrow.network import ModularNetwork
+from torchgrow.neurons import NEURONS
+
+FORMAT = "torchgrow-network"
+VERSION = 1
+
+
+class NetworkFileError(ValueError):
+    """A network file is missing, unreadable, of another format or version, or invalid."""
+
+
+def _source(index: int, n_sensors: int) -> str:
+    return f"s{index}" if index < n_sensors else f"n{index - n_sensors}"
+
+
+def network_to_dict(network: ModularNetwork, **extra: Any) -> dict[str, Any]:
+    """The network as the JSON-able structure written by ``save_network``."""
+    modules = []
+    for k, m in enumerate(network.growth_modules):
+        params = {name: v.tolist() for name, v in m.params().items()}
+        neurons = [{"id": m.start + i, **{name: params[name][i] for name in params}} for i in range(m.size)]
+        w_in, st_in = m.w_in.tolist(), m.status_in.tolist()
+        inputs = [
+            {"to": m.start + i, "from": _source(j, m.n_sensors), "weight": w_in[i][j], "on": st_in[i][j]}
+            for i, j in m.permit_in.nonzero().tolist()
+        ]
+        w_out, st_out = m.w_out.tolist(), m.status_out.tolist()
+        drives = [
+            {"to": i, "from": m.start + j, "weight": w_out[i][j], "on": st_out[i][j]}
+            for i, j in m.permit_out.nonzero().tolist()
+        ]
+        modules.append(
+            {
+                "id": k + 1,
+                "start": m.start,
+                "size": m.size,
+                "n_sensors": m.n_sensors,
+                "neurons": neurons,
+                "inputs": inputs,
+                "drives": drives,
+            }
+        )
+    return {
+        "format": FORMAT,
+        "version": VERSION,
+        "neuron": network.neuron,
+        "n_sensors": network.n_sensors,
+        "outputs": list(network.outputs),
+        **extra,
+        "modules": modules,
+    }
+
+
+def save_network(path: str | Path, network: ModularNetwork, **extra: Any) -> Path:
+    """Write ``network`` (plus JSON-able ``extra`` keys such as body, placement) atomically."""
+    path = Path(path)
+    text = json.dumps(network_to_dict(network, **extra), indent=1)
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "w") as fh:
+        fh.write(text + "\n")
+        fh.flush()
+        os.fsync(fh.fileno())
+    os.replace(tmp, path)
+    return path
+
+
+class _Reader:
+    def __init__(self, path: Path) -> None:
+        self.path = path
+
+    def fail(self, what: str) -> NetworkFileError:
+        return NetworkFileError(f"{self.path}: {what}")
+
+    def get(self, obj: Any, key: str, kind: type | tuple[type, ...], where: str) -> Any:
+        if not isinstance(obj, dict) or key not in obj:
+            raise self.fail(f"{where}: missing key '{key}'")
+        value = obj[key]
+        if kind is int and isinstance(value, bool) or not isinstance(value, kind):
+            raise self.fail(f"{where}.{key}={value!r}: expected {getattr(kind, '__name__', kind)}")
+        return value
+
+    def number(self, obj: Any, key: str, where: str) -> float:
+        value = self.get(obj, key, (int, float), where)
+        if isinstance(value, bool) or not math.isfinite(value):
+            raise self.fail(f"{where}.{key}={value!r}: expected a finite number")
+        return float(value)
+
+
+def load_network(path: str | Path) -> tuple[ModularNetwork, dict[str, Any]]:
+    """Read and validate a network file; return the (frozen) network and the file's dict."""
+    path = Path(path)
+    r = _Reader(path)
+    try:
+        data = json.loads(path.read_text())
+    except FileNotFoundError:
+        raise r.fail("no such network file") from None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
+        raise r.fail(f"not a readable JSON network file ({err})") from None
+    if not isinstance(data, dict) or data.get("format") != FORMAT:
+        raise r.fail(f"not a {FORMAT} file (format={data.get('format') if isinstance(data, dict) else None!r})")
+    version = data.get("version")
+    if version != VERSION:
+        raise r.fail(f"format version {version!r} is not supported; this torchgrow reads version {VERSION}")
+    neuron = r.get(data, "neuron", str, "file")
+    if neuron not in NEURONS:
+        raise r.fail(f"neuron={neuron!r}: unknown neuron model; expected one of: {', '.join(NEURONS)}")
+    model = NEURONS[neuron]
+    n_sensors = r.get(data, "n_sensors", int, "file")
+    if n_sensors < 0:
+        raise r.fail(f"n_sensors={n_sensors}: must be >= 0")
+    network = ModularNetwork(neuron=neuron, n_sensors=n_sensors)
+    for k, mod in enumerate(r.get(data, "modules", list, "file")):
+        where = f"modules[{k}]"
+        start = r.get(mod, "start", int, where)
+        size = r.get(mod, "size", int, where)
+        ms = r.get(mod, "n_sensors", int, where)
+        if start != network.n_neurons or size < 1 or not 0 <= ms <= n_sensors:
+            raise r.fail(
+                f"{where}: start={start}, size={size}, n_sensors={ms} do not follow the earlier modules "
+                f"({network.n_neurons} neurons, {n_sensors} sensors)"
+            )
+        neurons = r.get(mod, "neurons", list, where)
+        if len(neurons) != size:
+            raise r.fail(f"{where}: {len(neurons)} neurons listed, size says {size}")
+        params: dict[str, list[float]] = {p.name: [] for p in model.params}
+        for i, nd in enumerate(neurons):
+            if r.get(nd, "id", int, f"{where}.neurons[{i}]") != start + i:
+                raise r.fail(f"{where}.neurons[{i}]: id {nd['id']} should be {start + i}")
+            for spec in model.params:
+                v = r.number(nd, spec.name, f"{where}.neurons[{i}]")
+                if not spec.bounds[0] <= v <= spec.high:
+                    raise r.fail(f"{where}.neurons[{i}].{spec.name}={v}: must be in {spec.describe_bounds()}")
+                params[spec.name].append(v)
+        end = start + size
+        w_in = torch.zeros(size, ms + end)
+        st_in = torch.zeros(size, ms + end, dtype=torch.bool)
+        pm_in = torch.zeros(size, ms + end, dtype=torch.bool)
+        for c, conn in enumerate(r.get(mod, "inputs", list, where)):
+            cw = f"{where}.inputs[{c}]"
+            to = r.get(conn, "to", int, cw) - start
+            src = r.get(conn, "from", str, cw)
+            try:
+                kind, idx = src[0], int(src[1:])
+            except (IndexError, ValueError):
+                kind, idx = "?", -1
+            col = idx if kind == "s" and 0 <= idx < ms else ms + idx if kind == "n" and 0 <= idx < end else -1
+            if not 0 <= to < size or col < 0:
+                raise r.fail(f"{cw}: connection {src} -> {conn['to']} is outside the module's permitted sources")
+            if pm_in[to, col]:
+                raise r.fail(f"{cw}: connection {src} -> {conn['to']} is listed twice")
+            pm_in[to, col] = True
+            w_in[to, col] = r.number(conn, "weight", cw)
+            st_in[to, col] = r.get(conn, "on", bool, cw)
+        w_out = torch.zeros(start, size)
+        st_out = torch.zeros(start, size, dtype=torch.bool)
+        pm_out = torch.zeros(start, size, dtype=torch.bool)
+        for c, conn in enumerate(r.get(mod, "drives", list, where)):
+            cw = f"{where}.drives[{c}]"
+            to, frm = r.get(conn, "to", int, cw), r.get(conn, "from", int, cw) - start
+            if not 0 <= to < start or not 0 <= frm < size:
+                raise r.fail(f"{cw}: connection n{conn['from']} -> {to} must run from this module to an earlier neuron")
+            if pm_out[to, frm]:
+                raise r.fail(f"{cw}: connection n{conn['from']} -> {to} is listed twice")
+            pm_out[to, frm] = True
+            w_out[to, frm] = r.number(conn, "weight", cw)
+            st_out[to, frm] = r.get(conn, "on", bool, cw)
+        lo, hi = model.weight_bounds
+        if bool((w_in.abs() > max(-lo, hi)).any() | (w_out.abs() > max(-lo, hi)).any()):
+            raise r.fail(f"{where}: a weight lies outside the weight bounds [{lo:g}, {hi:g}]")
+        module = GrowthModule(
+            neuron=neuron,
+            start=start,
+            n_sensors=ms,
+            params={k2: torch.tensor(v, dtype=torch.float32) for k2, v in params.items()},
+            w_in=w_in,
+            status_in=st_in,
+            permit_in=pm_in,
+            w_out=w_out,
+            status_out=st_out,
+            permit_out=pm_out,
+        )
+        network.add_module(module.freeze())
+    outputs = r.get(data, "outputs", list, "file")
+    if not all(isinstance(o, int) and not isinstance(o, bool) and 0 <= o < network.n_neurons for o in outputs):
+        raise r.fail(f"outputs={outputs!r}: every output must be a neuron id below {network.n_neurons}")
+    network.outputs = list(outputs)
+    return network, data
