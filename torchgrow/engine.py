@@ -50,12 +50,16 @@ def run_network(cand: Candidates, model: NeuronModel, steps: int, sensors: torch
     s = torch.empty(p, 1, n, device=dev, dtype=dt)
     state = model.init_state((p, 1, n), s)
     params = {k: v.unsqueeze(1) for k, v in cand.params.items()}
-    for k in range(steps):
-        if drive is None:
-            torch.bmm(record[k], w_t, out=s)
-        else:
-            torch.baddbmm(drive[k], record[k], w_t, out=s)
-        _, state = model.step(s, params, state, out=record[k + 1])
+    ys = record.unbind(0)  # per-step views, made once: indexing inside the loop costs more
+    if drive is None:
+        for k in range(steps):
+            torch.bmm(ys[k], w_t, out=s)
+            _, state = model.step(s, params, state, out=ys[k + 1])
+    else:
+        drives = drive.unbind(0)
+        for k in range(steps):
+            torch.baddbmm(drives[k], ys[k], w_t, out=s)
+            _, state = model.step(s, params, state, out=ys[k + 1])
     return record[1:, :, 0]
 
 

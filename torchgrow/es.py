@@ -60,7 +60,7 @@ class MuPlusLambda:
             v = getattr(self, name)
             if not 0.0 <= v <= 1.0:
                 raise ValueError(f"{name} must be in [0, 1], got {v}")
-        if self.sigma < 0:
+        if not self.sigma >= 0:  # also rejects NaN
             raise ValueError(f"sigma must be >= 0, got {self.sigma}")
 
     def init(self, spec: GenomeSpec, generator: torch.Generator, device: torch.device) -> Population:

@@ -96,6 +96,7 @@ class GenomeSpec:
         self.upper = torch.tensor(hi + [wh] * n_w)
         self.init_lower = torch.tensor(ilo + [il] * n_w)
         self.init_upper = torch.tensor(ihi + [ih] * n_w)
+        self.overridden: frozenset[str] = frozenset()
 
     @property
     def n_real(self) -> int:
@@ -108,7 +109,14 @@ class GenomeSpec:
         return self.n_in + self.n_out
 
     def with_init(self, overrides: dict[str, tuple[float, float]]) -> GenomeSpec:
-        """Replace the initial range of named neuron parameters (config overrides)."""
+        """Replace the initial range of named neuron parameters (config overrides).
+
+        A range that differs from the model's default is *overridden*: the model's
+        sampling hook leaves it alone (an MMM t1 range set by the user is not
+        mixed with sigmoid units).
+        """
+        changed = {p.name for p in self.model.params if p.name in overrides and tuple(overrides[p.name]) != p.init}
+        self.overridden = self.overridden | changed
         for k, spec in enumerate(self.model.params):
             if spec.name in overrides:
                 lo, hi = overrides[spec.name]
@@ -123,7 +131,7 @@ class GenomeSpec:
         real = lo + (hi - lo) * u
         if self.model.sample_hook is not None and self.n_param_genes:
             params = self._split_params(real)
-            params = self.model.sample_hook(params, generator)
+            params = self.model.sample_hook(params, generator, self.overridden)
             real = torch.cat(
                 [torch.stack([params[s.name] for s in self.model.params], 1).flatten(1), real[:, self.n_param_genes :]],
                 1,

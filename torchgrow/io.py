@@ -165,7 +165,9 @@ def load_network(path: str | Path) -> tuple[ModularNetwork, dict[str, Any]]:
             for spec in model.params:
                 v = r.number(nd, spec.name, f"{where}.neurons[{i}]")
                 if not spec.bounds[0] <= v <= spec.high:
-                    raise r.fail(f"{where}.neurons[{i}].{spec.name}={v}: must be in {spec.describe_bounds()}")
+                    raise r.fail(
+                        f"{where}.neurons[{i}].{spec.name}={v}: {spec.name} must be in {spec.describe_bounds()}"
+                    )
                 params[spec.name].append(v)
         end = start + size
         w_in = torch.zeros(size, ms + end)

@@ -85,7 +85,7 @@ class NeuronModel:
     rest_output: float
     step: Callable[..., tuple[torch.Tensor, State]]
     n_state: int
-    sample_hook: Callable[[Params, torch.Generator], Params] | None = field(default=None)
+    sample_hook: Callable[[Params, torch.Generator, frozenset[str]], Params] | None = field(default=None)
 
     def param(self, name: str) -> ParamSpec:
         """The spec of parameter ``name``; raises KeyError naming the known ones."""
@@ -145,11 +145,16 @@ def mp_step(
     return y.mul_(2).sub_(1), state
 
 
-def _mmm_sigmoid_share(params: Params, generator: torch.Generator, share: float = 0.1) -> Params:
+def _mmm_sigmoid_share(
+    params: Params, generator: torch.Generator, overridden: frozenset[str] = frozenset(), share: float = 0.1
+) -> Params:
     """Make about ``share`` of freshly drawn MMM units sigmoid units (5.2: "10 percent").
 
-    Redraws t1 in [-10, 1) for those units, leaving the others' t1 in [1, 100].
+    Redraws t1 in [-10, 1) for those units, leaving the others' t1 in [1, 100];
+    a t1 range given in the config (``overridden``) is left as it is.
     """
+    if "t1" in overridden:
+        return params
     t1 = params["t1"]
     pick = torch.rand(t1.shape, generator=generator, device=t1.device, dtype=t1.dtype) < share
     low = -10.0 + 11.0 * torch.rand(t1.shape, generator=generator, device=t1.device, dtype=t1.dtype)

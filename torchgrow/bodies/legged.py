@@ -26,6 +26,9 @@ the band edge ``lo`` (lo steps) and the two legs have been split into
 anti-phase (one more step); from then on every step can score.  Hence
 max = steps - lo - 1: 454 for the 180-position actuator and 489 for the
 50-position one (the thesis quotes 480 for the latter, 6.4).  ``max_fitness`` is
+reached, for instance, by walking both legs to lo + 1 and then alternating
+them every step: the rule, like the thesis', scores a short shuffle inside the
+band exactly as it scores full strides.  ``max_fitness`` is
 computed by exact dynamic programming over the joint leg positions, which a test
 checks against brute-force enumeration and against this closed form.
 """
@@ -118,8 +121,10 @@ class Biped(Body):
         dtype = torch.float32
         move = fire.to(dtype).mul_(2).sub_(1)
         pos = torch.zeros(steps + 1, batch, 2, dtype=dtype, device=fire.device)
+        top = self.actuator.positions
+        ps, ms = pos.unbind(0), move.unbind(0)
         for k in range(steps):
-            torch.add(pos[k], move[k], out=pos[k + 1]).clamp_(0, self.actuator.positions)
+            torch.add(ps[k], ms[k], out=ps[k + 1]).clamp_(0, top)
         before = pos[:-1]
         stroke = fire & (before >= lo) & (before <= hi - 1)
         forward = ~fire & (before > 0)

@@ -1,0 +1,58 @@
+"""Config validation: every bad value fails before any work, naming key, value and range."""
+
+from __future__ import annotations
+
+import pytest
+from omegaconf import OmegaConf
+
+from tests.conftest import tiny_config
+from torchgrow.config import ConfigError, validate
+
+
+@pytest.mark.parametrize(
+    "key,value,message",
+    [
+        ("neuron.alpha", 1.5, r"neuron.alpha=1.5: alpha must be in \[0, 1\)"),
+        ("neuron.T", [2.0, 1.0], "low <= high"),
+        ("neuron.name", "nosuch", "expected one of: sadm, mmm, mp"),
+        ("body.name", "nosuch", "expected one of: biped"),
+        ("body.actuator", 70, "expected one of: 50, 180"),
+        ("body.legs", 3, "unexpected keyword"),
+        ("placement.name", "middle", "expected one of: free, rear, front"),
+        ("es.mu", 0, "es.mu=0: must be >= 1"),
+        ("es.crossover_p", 1.5, r"es.crossover_p=1.5: must be in \[0, 1\]"),
+        ("es.sigma", -1.0, "es.sigma=-1.0"),
+        ("es.typo", 1, "unknown key es.typo"),
+        ("growth.module_sizes", [2, -1], r"growth.module_sizes\[1\]=-1: must be >= 1"),
+        ("growth.generations", "many", "expected an integer"),
+        ("seed", -3, "seed=-3"),
+        ("device", "tpu", "device='tpu'"),
+    ],
+)
+def test_bad_values_name_key_value_and_range(key, value, message):
+    with pytest.raises(ConfigError, match=message):
+        validate(OmegaConf.create(tiny_config(**{key: value})))
+
+
+def test_every_config_option_composes_and_validates():
+    """Smoke test of every option of every group in conf/ through Hydra's compose API."""
+    from pathlib import Path
+
+    from hydra import compose, initialize_config_dir
+
+    conf = Path(__file__).resolve().parents[1] / "conf"
+    groups = {g: sorted(p.stem for p in (conf / g).glob("*.yaml")) for g in ("body", "neuron", "placement", "es")}
+    with initialize_config_dir(config_dir=str(conf), version_base=None):
+        for group, options in groups.items():
+            assert options, group
+            for option in options:
+                cfg = compose(config_name="config", overrides=[f"{group}={option}"])
+                settings = validate(cfg)
+                assert getattr(settings, group).name if group != "es" else settings.es.mu == 100
+        settings = validate(compose(config_name="config", overrides=["body.actuator=50", "neuron=mmm"]))
+        assert settings.body.max_fitness == 489 and settings.neuron.name == "mmm"
+
+
+def test_a_single_number_starts_every_neuron_there():
+    settings = validate(OmegaConf.create(tiny_config(**{"neuron.alpha": 0.5})))
+    assert settings.init_ranges["alpha"] == (0.5, 0.5)

@@ -1,0 +1,82 @@
+"""The growth loop (thesis 5.6): monotone fitness, stopping rules, determinism."""
+
+from __future__ import annotations
+
+import json
+
+import torch
+
+from tests.conftest import tiny_config
+from torchgrow.growth import grow_network
+from torchgrow.io import network_to_dict
+
+
+def test_best_fitness_never_falls_when_modules_are_added(tiny_settings):
+    for placement in ("free", "rear", "front"):
+        result = grow_network(
+            tiny_settings(**{"placement.name": placement, "growth.module_sizes": [2, 2, 2, 2], "growth.patience": 5})
+        )
+        best = [m.best_fitness for m in result.modules if m.kept]
+        assert best == sorted(best), (placement, best)
+        assert result.best_fitness == max(m.best_fitness for m in result.modules)
+
+
+def test_same_seed_same_network_different_seed_differs(tiny_settings):
+    a = network_to_dict(grow_network(tiny_settings()).network)
+    b = network_to_dict(grow_network(tiny_settings()).network)
+    c = network_to_dict(grow_network(tiny_settings(seed=1)).network)
+    assert json.dumps(a) == json.dumps(b)
+    assert json.dumps(a) != json.dumps(c)
+
+
+def test_growth_stops_at_the_maximum_and_after_patience(tiny_settings):
+    # a 5-step episode is mastered at once: max fitness 0 (no leg reaches the band)
+    result = grow_network(tiny_settings(**{"body.steps": 5}))
+    assert result.max_fitness == 0 and len(result.modules) == 1
+    # with no gain possible past the first module, patience 1 stops after the second
+    result = grow_network(
+        tiny_settings(
+            **{"body.steps": 47, "growth.module_sizes": [2, 2, 2, 2], "growth.patience": 1, "growth.generations": 0}
+        )
+    )
+    assert len(result.modules) <= 4
+    gains = [b.best_fitness > a.best_fitness for a, b in zip(result.modules, result.modules[1:], strict=False)]
+    if len(result.modules) < 4:
+        assert not gains[-1]
+
+
+def test_plan_beyond_the_list_uses_default_size(tiny_settings):
+    settings = tiny_settings(
+        **{
+            "growth.module_sizes": [2],
+            "growth.max_modules": 3,
+            "growth.default_size": 1,
+            "growth.patience": 5,
+            "growth.generations": 1,
+        }
+    )
+    result = grow_network(settings)
+    assert [m.size for m in result.modules] == [2, 1, 1]
+    assert result.network.module_sizes == [2, 1, 1]
+    assert result.evaluations == sum(m.evaluations for m in result.modules) == 3 * (50 + 40)
+
+
+def test_front_modules_need_one_neuron_per_actuator(tiny_settings):
+    import pytest
+
+    with pytest.raises(ValueError, match="needs >= 2 neurons"):
+        grow_network(tiny_settings(**{"placement.name": "front", "growth.module_sizes": [2, 1]}))
+
+
+def test_outputs_follow_the_placement(tiny_settings):
+    free = grow_network(tiny_settings(**{"growth.module_sizes": [2, 2], "growth.patience": 5})).network
+    front = grow_network(
+        tiny_settings(
+            **{"placement.name": "front", "growth.module_sizes": [2, 3], "growth.patience": 5, "body.actuator": 50}
+        )
+    ).network
+    assert free.outputs == [0, 1]
+    if len(front.growth_modules) == 2:
+        assert front.outputs == [2, 3]
+    assert torch.is_tensor(free.growth_modules[0].w_in)
+    assert tiny_config()["growth"]["generations"] == 3
