@@ -80,3 +80,15 @@ def test_outputs_follow_the_placement(tiny_settings):
         assert front.outputs == [2, 3]
     assert torch.is_tensor(free.growth_modules[0].w_in)
     assert tiny_config()["growth"]["generations"] == 3
+
+
+def test_library_use_as_in_the_readme(tmp_path):
+    import torchgrow
+
+    settings = torchgrow.validate({"body": {"name": "biped", "actuator": 180}, "neuron": {"name": "sadm"},
+                                   "placement": {"name": "free"}, "es": {"mu": 10, "lam": 30},
+                                   "growth": {"module_sizes": [2, 2], "generations": 2}, "seed": 0})
+    result = torchgrow.grow_network(settings)
+    torchgrow.save_network(tmp_path / "net.json", result.network)
+    net, _ = torchgrow.load_network(tmp_path / "net.json")
+    assert torchgrow.simulate_network(net, settings.body).fitness.item() == result.best_fitness
