@@ -16,8 +16,13 @@ TINY = ["es.mu=10", "es.lam=30", "growth.generations=2", "growth.module_sizes=[2
 
 
 def _grow(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, str(ROOT / "scripts" / "grow.py"), *args], capture_output=True,
-                          text=True, cwd=ROOT, timeout=300)
+    return subprocess.run(
+        [sys.executable, str(ROOT / "scripts" / "grow.py"), *args],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=300,
+    )
 
 
 def test_tiny_run_writes_summary_network_figure_and_events(tmp_path):
@@ -26,8 +31,17 @@ def test_tiny_run_writes_summary_network_figure_and_events(tmp_path):
     assert proc.returncode == 0, proc.stderr
     assert "module 1: 2 neurons" in proc.stdout and f"run dir: {run}" in proc.stdout
     summary = json.loads((run / "summary.json").read_text())
-    for key in ("best_fitness", "max_fitness", "module_sizes", "neurons", "generations", "evaluations", "wall_s",
-                "seed", "network_file"):
+    for key in (
+        "best_fitness",
+        "max_fitness",
+        "module_sizes",
+        "neurons",
+        "generations",
+        "evaluations",
+        "wall_s",
+        "seed",
+        "network_file",
+    ):
         assert key in summary, key
     assert summary["max_fitness"] == 454 and summary["seed"] == 0
     network, data = load_network(run / summary["network_file"])

@@ -85,9 +85,16 @@ def test_outputs_follow_the_placement(tiny_settings):
 def test_library_use_as_in_the_readme(tmp_path):
     import torchgrow
 
-    settings = torchgrow.validate({"body": {"name": "biped", "actuator": 180}, "neuron": {"name": "sadm"},
-                                   "placement": {"name": "free"}, "es": {"mu": 10, "lam": 30},
-                                   "growth": {"module_sizes": [2, 2], "generations": 2}, "seed": 0})
+    settings = torchgrow.validate(
+        {
+            "body": {"name": "biped", "actuator": 180},
+            "neuron": {"name": "sadm"},
+            "placement": {"name": "free"},
+            "es": {"mu": 10, "lam": 30},
+            "growth": {"module_sizes": [2, 2], "generations": 2},
+            "seed": 0,
+        }
+    )
     result = torchgrow.grow_network(settings)
     torchgrow.save_network(tmp_path / "net.json", result.network)
     net, _ = torchgrow.load_network(tmp_path / "net.json")
