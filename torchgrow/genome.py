@@ -151,10 +151,13 @@ class GenomeSpec:
         """Effective (status-masked) weights: w_in (P, n, S+start+n), w_out (P, start, n)."""
         p = len(pop)
         g = pop.real[:, self.n_param_genes :] * pop.status.to(pop.real.dtype)
+        dev = pop.real.device
+        i_in = [i.to(dev) for i in self.in_idx]
+        i_out = [i.to(dev) for i in self.out_idx]
         w_in = pop.real.new_zeros(p, *self.permit_in.shape)
-        w_in[:, self.in_idx[0], self.in_idx[1]] = g[:, : self.n_in]
+        w_in[:, i_in[0], i_in[1]] = g[:, : self.n_in]
         w_out = pop.real.new_zeros(p, *self.permit_out.shape)
-        w_out[:, self.out_idx[0], self.out_idx[1]] = g[:, self.n_in :]
+        w_out[:, i_out[0], i_out[1]] = g[:, self.n_in :]
         return w_in, w_out
 
     def decode(self, pop: Population) -> Candidates:
