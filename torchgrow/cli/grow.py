@@ -7,6 +7,7 @@ with exit status 2.
 from __future__ import annotations
 
 import sys
+from pathlib import Path
 
 import hydra
 from omegaconf import DictConfig
@@ -16,7 +17,11 @@ from torchgrow.io import NetworkFileError
 from torchgrow.run import grow
 
 
-@hydra.main(version_base=None, config_path="../../conf", config_name="config")
+CONF_DIR = str(Path(__file__).resolve().parents[2] / "conf")
+"""The project's Hydra config tree (``conf/`` beside the package, as in a checkout or editable install)."""
+
+
+@hydra.main(version_base=None, config_path=CONF_DIR, config_name="config")
 def main(cfg: DictConfig) -> None:
     """Run ``torchgrow.grow`` on the composed config (thesis 5.6)."""
     try:
