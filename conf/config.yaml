@@ -1,6 +1,7 @@
 # torchgrow: grow a modular spiking controller (thesis 5.6). Compose with
 #   python scripts/grow.py body=biped neuron=sadm placement=free
 defaults:
+  - torchgrow_schema
   - body: biped
   - neuron: sadm
   - placement: free
@@ -10,6 +11,11 @@ defaults:
 seed: 0          # seeds the one torch.Generator every random draw comes from
 device: cpu      # cpu or cuda: the same code runs on both
 quiet: false     # true: no per-module lines on the console
+resume: null     # a run dir: continue that killed run from its newest checkpoint
+
+checkpoint:
+  every: 10      # checkpoint every this many generations (0: only after each module)
+  keep: 3        # checkpoints kept (older ones are pruned)
 
 growth:
   module_sizes: [2, 2, 3]   # neurons per module, in order (Fig. 6-10's 2:2:3)

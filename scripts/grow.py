@@ -3,7 +3,7 @@
 A thin wrapper around ``torchgrow.cli.grow.main`` (a Hydra app; see conf/).
 """
 
-from torchgrow.cli.grow import main
+from torchgrow.cli.grow import run
 
 if __name__ == "__main__":
-    main()
+    run()

@@ -16,6 +16,7 @@ from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 
+import torchgrow.schema  # noqa: F401 -- registers the config schemas with Hydra
 from torchgrow.bodies import BODIES, Body, make_body
 from torchgrow.es import MuPlusLambda
 from torchgrow.neurons import NEURONS, NeuronModel
@@ -50,6 +51,14 @@ class GrowthPlan:
 
 
 @dataclass(frozen=True)
+class CheckpointPlan:
+    """When to checkpoint and how many checkpoints to keep (see ``torchgrow.checkpoint``)."""
+
+    every: int = 10
+    keep: int = 3
+
+
+@dataclass(frozen=True)
 class Settings:
     """A validated run configuration with its objects built."""
 
@@ -62,6 +71,7 @@ class Settings:
     seed: int
     device: str
     quiet: bool
+    checkpoint: CheckpointPlan = CheckpointPlan()
 
 
 def _container(cfg: DictConfig | dict, key: str) -> dict[str, Any]:
@@ -168,7 +178,7 @@ def _growth(data: dict[str, Any]) -> GrowthPlan:
 
 def validate(cfg: DictConfig | dict) -> Settings:
     """Check a composed config and build its objects; raise ``ConfigError`` on any bad value."""
-    top = {"body", "neuron", "placement", "es", "growth", "seed", "device", "quiet", "hydra"}
+    top = {"body", "neuron", "placement", "es", "growth", "seed", "device", "quiet", "hydra", "checkpoint", "resume"}
     keys = set(cfg.keys())
     _unknown("config", {k: None for k in keys}, top)
     body = _body(_container(cfg, "body"))
@@ -193,4 +203,21 @@ def validate(cfg: DictConfig | dict) -> Settings:
     quiet = cfg.get("quiet", False)
     if not isinstance(quiet, bool):
         raise ConfigError(f"quiet={quiet!r}: expected true or false")
-    return Settings(body, model, ranges, Placement(pl["name"]), es, growth, seed, device, quiet)  # type: ignore[arg-type]
+    ck = _container(cfg, "checkpoint") if cfg.get("checkpoint") is not None else {}
+    _unknown("checkpoint", ck, {"every", "keep"})
+    checkpoint = CheckpointPlan(
+        every=_int("checkpoint.every", ck.get("every", 10), low=0),
+        keep=_int("checkpoint.keep", ck.get("keep", 3), low=1),
+    )
+    return Settings(
+        body,
+        model,
+        ranges,
+        Placement(pl["name"]),
+        es,
+        growth,
+        seed,
+        device,
+        quiet,
+        checkpoint,  # type: ignore[arg-type]
+    )

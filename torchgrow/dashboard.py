@@ -1,21 +1,37 @@
-"""TensorBoard dashboard of a growth run: namespaced scalars, the config, figures.
+"""TensorBoard dashboard of a growth run: namespaced scalars, the config, the thesis' figures (thesis 6.2-6.5).
 
-Tags (CleanRL style): ``fitness/best`` and ``fitness/mean`` per generation,
-``perf/evals_per_s`` per generation, ``fitness/module_best``, ``network/neurons``
-and ``network/connections`` per module, the config as a text table, and the leg
-trace of the best network at the end of every module as an image.
+Against the generation (the run's global generation counter):
+``fitness/best``, ``fitness/mean``, ``perf/evals_per_s``.
+
+Against the module (its number, from 1):
+``fitness/module_best``, ``network/neurons``, ``network/connections``,
+``module/size``, ``module/generations``, ``module/evaluations``, ``module/wall_s``,
+``module/kept`` and ``perf/module_evals_per_s``.
+
+Images, one per module: ``legs/best`` (the leg trace of the best network, drawn
+like Figs. 6-3 to 6-10; the caller draws it, it needs a simulation),
+``figures/fitness_per_module`` (best fitness against modules, Figs. 6-3 d, 6-10 d)
+and ``network/graph`` (the connection graph with modules coloured, Fig. 6-11).
+
+Text: ``config`` (the composed config as a table).  ``close(hparams, metrics)``
+fills TensorBoard's hparams plugin in the run's own event file, so that the
+runs of a multirun sweep (``tensorboard --logdir multirun/<date>``) compare in
+one HPARAMS view.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 import torch
 from matplotlib.figure import Figure
 from torch.utils.tensorboard import SummaryWriter
+from torch.utils.tensorboard.summary import hparams as hparams_summary
 
 from torchgrow.es import ESState
+from torchgrow.figures import fitness_per_module_figure, network_graph_figure
 from torchgrow.growth import ModuleRecord
 from torchgrow.network import ModularNetwork
 
@@ -35,29 +51,107 @@ def _flatten(cfg: dict[str, Any], prefix: str = "") -> dict[str, Any]:
     return out
 
 
-class Dashboard:
-    """Writes a run's TensorBoard events (thesis figures as a live dashboard)."""
+def hparam_values(values: dict[str, Any]) -> dict[str, bool | int | float | str]:
+    """Flatten a (nested) config to the scalar values the hparams plugin accepts.
 
-    def __init__(self, log_dir: str | Path, config: dict[str, Any]) -> None:
+    Nested keys are joined with dots; lists become ``2:2:3`` style strings (the
+    thesis' module plan notation), ``None`` becomes ``"null"``.
+    """
+    out: dict[str, bool | int | float | str] = {}
+    for key, value in _flatten(values).items():
+        if isinstance(value, (bool, int, float, str)):
+            out[key] = value
+        elif value is None:
+            out[key] = "null"
+        elif isinstance(value, (list, tuple)):
+            out[key] = ":".join(map(str, value)) if value else "-"
+        else:
+            out[key] = str(value)
+    return out
+
+
+class Dashboard:
+    """Writes a run's TensorBoard events: the thesis' figures as a live dashboard (6.2-6.5).
+
+    ``max_fitness`` draws the body's maximum on the fitness-per-module figure;
+    ``history`` gives the records of modules grown before (a resumed run), so that
+    figure still starts at module 1; ``resumed`` notes the resumption in the
+    config text instead of writing the config a second time.
+    """
+
+    def __init__(
+        self,
+        log_dir: str | Path,
+        config: dict[str, Any],
+        *,
+        resumed: bool = False,
+        max_fitness: float | None = None,
+        history: Sequence[ModuleRecord] = (),
+    ) -> None:
         self.writer = SummaryWriter(log_dir=str(log_dir))
-        self.writer.add_text("config", _table(_flatten(config)), 0)
+        self.max_fitness = max_fitness
+        self.records: list[ModuleRecord] = list(history)
+        if resumed:
+            self.writer.add_text("config", "run resumed from a checkpoint with the config above", len(self.records))
+        else:
+            self.writer.add_text("config", _table(_flatten(config)), 0)
 
     def generation(
         self, step: int, _module_gen: int, state: ESState, fitness: torch.Tensor, evals_per_s: float
     ) -> None:
-        """Log one generation's best and mean fitness and the evaluation rate."""
+        """Log one generation's best and mean fitness and the evaluation rate (against generation, 6.5)."""
         self.writer.add_scalar("fitness/best", state.best_fitness, step)
         self.writer.add_scalar("fitness/mean", float(fitness.mean()), step)
         self.writer.add_scalar("perf/evals_per_s", evals_per_s, step)
 
     def module(self, record: ModuleRecord, network: ModularNetwork, figure: Figure | None = None) -> None:
-        """Log the best fitness and network size after a module, and its leg trace."""
-        self.writer.add_scalar("fitness/module_best", record.best_fitness, record.index)
-        self.writer.add_scalar("network/neurons", network.n_neurons, record.index)
-        self.writer.add_scalar("network/connections", network.n_connections(), record.index)
-        if figure is not None:
-            self.writer.add_figure("legs/best", figure, record.index)
+        """Log a finished module against its number: scalars, the leg trace ``figure``, fitness and graph (6.2).
 
-    def close(self) -> None:
-        """Flush and close the event file."""
+        ``figure`` (the caller's leg trace of the best network) is logged as
+        ``legs/best`` and closed; the fitness-per-module and graph images are drawn here.
+        """
+        step = record.index
+        self.records.append(record)
+        scalars = {
+            "fitness/module_best": record.best_fitness,
+            "network/neurons": network.n_neurons,
+            "network/connections": network.n_connections(),
+            "module/size": record.size,
+            "module/generations": record.generations,
+            "module/evaluations": record.evaluations,
+            "module/wall_s": record.wall_s,
+            "module/kept": float(record.kept),
+            "perf/module_evals_per_s": record.evaluations / max(record.wall_s, 1e-9),
+        }
+        for tag, value in scalars.items():
+            self.writer.add_scalar(tag, value, step)
+        if figure is not None:
+            self.writer.add_figure("legs/best", figure, step)
+        fitness = fitness_per_module_figure(
+            [r.size for r in self.records],
+            [r.best_fitness for r in self.records],
+            max_fitness=self.max_fitness,
+            kept=[r.kept for r in self.records],
+        )
+        self.writer.add_figure("figures/fitness_per_module", fitness, step)
+        plan = ":".join(map(str, network.module_sizes)) or "-"
+        graph = network_graph_figure(network, title=f"after module {step}: {plan}, {network.n_connections()} on")
+        self.writer.add_figure("network/graph", graph, step)
+
+    def close(self, hparams: dict[str, Any] | None = None, metrics: dict[str, float] | None = None) -> None:
+        """Fill the hparams plugin (when ``hparams`` or ``metrics`` is given), then flush and close.
+
+        ``hparams`` may be the nested config (see ``hparam_values``); ``metrics``
+        maps tags such as ``final/best_fitness`` to the run's results.  They are
+        written into this run's own event file (not a sub-run, as
+        ``SummaryWriter.add_hparams`` does), so each run of a sweep is one row.
+        """
+        if hparams is not None or metrics is not None:
+            values = hparam_values(hparams or {})
+            metric_values = {k: float(v) for k, v in (metrics or {}).items()}
+            step = self.records[-1].index if self.records else 0
+            for summary in hparams_summary(values, metric_values):
+                self.writer.file_writer.add_summary(summary, step)
+            for tag, value in metric_values.items():
+                self.writer.add_scalar(tag, value, step)
         self.writer.close()

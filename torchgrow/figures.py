@@ -1,5 +1,5 @@
-"""Figures drawn like the thesis': leg positions over time (Figs. 6-3 to 6-18) and
-fitness against modules (Figs. 6-3 d, 6-10 d)."""
+"""Figures drawn like the thesis': leg positions over time (Figs. 6-3 to 6-18),
+fitness against modules (Figs. 6-3 d, 6-10 d) and the connection graph (Fig. 6-11)."""
 
 from __future__ import annotations
 
@@ -12,6 +12,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import torch  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
+from matplotlib.patches import Circle, FancyArrowPatch, Patch, Rectangle  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
+
+from torchgrow.inspection import connections, module_colour  # noqa: E402
+from torchgrow.network import ModularNetwork  # noqa: E402
 
 LEG_NAMES = {2: ("left leg", "right leg"), 4: ("front left", "front right", "rear left", "rear right")}
 
@@ -48,16 +53,160 @@ def leg_trace_figure(
     return fig
 
 
-def fitness_per_module_figure(sizes: Sequence[int], fitness: Sequence[float], *, max_fitness: float) -> Figure:
-    """Best fitness after each module, labelled with the module plan (x:y:z)."""
+def body_legs_figure(body: object, positions: torch.Tensor, *, title: str = "") -> Figure:
+    """``leg_trace_figure`` with the band and range of ``body``'s actuator, where it has one (5.4)."""
+    actuator = getattr(body, "actuator", None)
+    return leg_trace_figure(
+        positions,
+        contact=getattr(actuator, "contact", None),
+        full_range=getattr(actuator, "positions", None),
+        title=title,
+    )
+
+
+def fitness_per_module_figure(
+    sizes: Sequence[int],
+    fitness: Sequence[float],
+    *,
+    max_fitness: float | None = None,
+    kept: Sequence[bool] | None = None,
+) -> Figure:
+    """Best fitness after each module, labelled with the module plan x:y:z (Figs. 6-3 d, 6-10 d).
+
+    ``kept`` marks modules that were frozen in; a discarded one (front placement,
+    below the network's best) is drawn as a hollow point.
+    """
     fig, ax = plt.subplots(figsize=(5, 3.2), dpi=100)
     x = list(range(1, len(fitness) + 1))
-    ax.plot(x, fitness, marker="o")
-    ax.axhline(max_fitness, color="grey", ls="--", lw=1, label=f"maximum {max_fitness:g}")
+    ax.plot(x, fitness, marker="o", color="tab:blue", label="best fitness")
+    if kept is not None and not all(kept):
+        lost = [i for i, k in zip(x, kept, strict=True) if not k]
+        ax.plot(lost, [fitness[i - 1] for i in lost], "o", mfc="white", color="tab:blue", label="discarded module")
+    if max_fitness is not None:
+        ax.axhline(max_fitness, color="grey", ls="--", lw=1, label=f"maximum {max_fitness:g}")
     ax.set_xticks(x, [":".join(map(str, sizes[:i])) for i in x], fontsize=8)
     ax.set_xlabel("modules")
     ax.set_ylabel("best fitness (distance)")
     ax.legend(fontsize=8, loc="lower right")
+    fig.tight_layout()
+    return fig
+
+
+def _graph_layout(network: ModularNetwork) -> tuple[dict[str, tuple[float, float]], float]:
+    """Node positions: module 1 (the output module, next to the body) at the bottom, later modules above."""
+    pos: dict[str, tuple[float, float]] = {}
+    for k, m in enumerate(network.growth_modules):
+        for i in range(m.size):
+            pos[f"n{m.start + i}"] = (1.2 * (i - (m.size - 1) / 2), 1.6 * k)
+    top = 1.6 * len(network.growth_modules)
+    for s in range(network.n_sensors):
+        pos[f"s{s}"] = (1.2 * (s - (network.n_sensors - 1) / 2), top)
+    for a in range(len(network.outputs)):
+        pos[f"a{a}"] = (1.6 * (a - (len(network.outputs) - 1) / 2), -1.2)
+    return pos, 0.3
+
+
+def _arrow(ax, a: tuple[float, float], b: tuple[float, float], r: float, **style) -> None:
+    (x0, y0), (x1, y1) = a, b
+    if a == b:  # a neuron's connection to itself: a small loop above it
+        ax.add_patch(
+            FancyArrowPatch(
+                (x0 - 0.5 * r, y0 + 0.85 * r), (x0 + 0.5 * r, y0 + 0.85 * r), connectionstyle="arc3,rad=-1.8", **style
+            )
+        )
+        return
+    d = max(((x1 - x0) ** 2 + (y1 - y0) ** 2) ** 0.5, 1e-9)
+    ux, uy = (x1 - x0) / d, (y1 - y0) / d
+    start, end = (x0 + r * ux, y0 + r * uy), (x1 - r * ux, y1 - r * uy)
+    ax.add_patch(FancyArrowPatch(start, end, connectionstyle="arc3,rad=0.2", **style))
+
+
+def network_graph_figure(
+    network: ModularNetwork, *, title: str = "", labels: Sequence[str] | None = None, first_id: int = 0
+) -> Figure:
+    """The connection graph of a grown network with its modules coloured, like Fig. 6-11 (6.2).
+
+    Module 1 sits at the bottom next to the actuators it drives, later modules
+    above it; each arrow is a connection that is on, coloured by the module whose
+    evolution made it (thick: a later module driving an earlier neuron).
+    """
+    pos, r = _graph_layout(network)
+    xs = [p[0] for p in pos.values()] or [0.0]
+    ys = [p[1] for p in pos.values()] or [0.0]
+    xlim, ylim = (min(xs) - 1.0, max(xs) + 3.2), (min(ys) - 0.6, max(ys) + 0.9)
+    scale = min(1.0, 12 / (xlim[1] - xlim[0]), 11 / (ylim[1] - ylim[0]))
+    size = (scale * (xlim[1] - xlim[0]) + 0.3, scale * (ylim[1] - ylim[0]) + 0.6)
+    fig, ax = plt.subplots(figsize=size, dpi=100)
+    for c in connections(network):
+        src = pos[f"s{c.source}" if c.sensor else f"n{c.source}"]
+        style = {"arrowstyle": "-|>", "mutation_scale": 9, "color": module_colour(c.module), "alpha": 0.75}
+        _arrow(ax, src, pos[f"n{c.target}"], r, lw=2.0 if c.later else 0.9, **style)
+    joints = len(network.outputs)
+    names = list(labels or LEG_NAMES.get(joints, [f"actuator {a}" for a in range(joints)]))
+    for a, o in enumerate(network.outputs):
+        (x0, y0), (x1, y1) = pos[f"n{o}"], pos[f"a{a}"]
+        ax.annotate("", (x1, y1 + 0.25), (x0, y0 - r), arrowprops={"arrowstyle": "-|>", "ls": "--", "color": "black"})
+        ax.text(x1, y1, names[a], ha="center", va="top", fontsize=9)
+    outputs = set(network.outputs)
+    for k, m in enumerate(network.growth_modules):
+        for i in range(m.start, m.end):
+            x, y = pos[f"n{i}"]
+            ax.add_patch(Circle((x, y), r, color=module_colour(k + 1), ec="black", lw=2.2 if i in outputs else 0.6))
+            ax.text(x, y, str(i + first_id), ha="center", va="center", color="white", fontsize=9, weight="bold")
+    for s in range(network.n_sensors):
+        x, y = pos[f"s{s}"]
+        ax.add_patch(Rectangle((x - r, y - r), 2 * r, 2 * r, color="#555555"))
+        ax.text(x, y, f"s{s + first_id}", ha="center", va="center", color="white", fontsize=8)
+    handles = [
+        Patch(color=module_colour(k + 1), label=f"module {k + 1} ({m.size})")
+        for k, m in enumerate(network.growth_modules)
+    ]
+    handles.append(Patch(color="white", label="thick arrow: from a later module"))
+    ax.legend(handles=handles, loc="upper right", fontsize=8, frameon=False)
+    ax.set_xlim(*xlim)
+    ax.set_ylim(*ylim)
+    ax.set_aspect("equal")
+    ax.axis("off")
+    ax.set_title(title or f"neuron ids from {first_id}; {network.n_connections()} connections on", fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def sweep_figure(
+    labels: Sequence[str],
+    fitness: Sequence[float],
+    neurons: Sequence[float],
+    *,
+    max_fitness: float | None = None,
+    xlabel: str = "run",
+) -> Figure:
+    """Best fitness and network size against the swept values of a multirun (the comparisons of 6.3-6.5).
+
+    ``labels`` name each run's swept values; all-numeric labels are placed on a
+    numeric axis, others one per tick in the given order.
+    """
+    try:
+        xs: list[float] = [float(v) for v in labels]
+        numeric = len(labels) > 0
+    except ValueError:
+        xs, numeric = [float(i) for i in range(len(labels))], False
+    order = sorted(range(len(labels)), key=lambda i: xs[i]) if numeric else list(range(len(labels)))
+    x = [xs[i] for i in order]
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(max(5.0, 0.9 * len(labels) + 2.5), 5.0), dpi=100, sharex=True)
+    top.plot(x, [fitness[i] for i in order], "o-", color="tab:blue")
+    if max_fitness is not None:
+        top.axhline(max_fitness, color="grey", ls="--", lw=1, label=f"maximum {max_fitness:g}")
+        top.legend(fontsize=8, loc="best")
+    top.set_ylim(bottom=0)
+    top.set_ylabel("best fitness")
+    bottom.plot(x, [neurons[i] for i in order], "s-", color="tab:orange")
+    bottom.set_ylabel("neurons")
+    bottom.yaxis.set_major_locator(MaxNLocator(integer=True))
+    bottom.set_xlabel(xlabel)
+    if not numeric:
+        bottom.set_xticks(x, [labels[i] for i in order], fontsize=8, rotation=20 if len(labels) > 4 else 0)
+    for ax in (top, bottom):
+        ax.grid(alpha=0.3)
     fig.tight_layout()
     return fig
 

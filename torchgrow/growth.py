@@ -13,21 +13,25 @@ genome whose connections are all off, which leaves the frozen network exactly as
 it was (free and rear placement).  Under front placement the outputs move to the
 new module, so no genome is guaranteed to keep the old behaviour; a front module
 whose best is below the network's best is discarded instead of frozen in.
+
+The whole loop state is a ``GrowthState`` (network, history, the module being
+evolved with its ES state, counters); together with the generator's state it is
+everything a checkpoint needs, and ``grow_network(resume=...)`` continues from it
+exactly where the run stopped.
 """
 
 from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
-from pathlib import Path
+from dataclasses import asdict, dataclass, field
 
 import torch
 
 from torchgrow.config import Settings
-from torchgrow.engine import evaluate
+from torchgrow.engine import FitnessError, evaluate
 from torchgrow.es import ESState
-from torchgrow.genome import GenomeSpec
+from torchgrow.genome import GenomeSpec, Population
 from torchgrow.network import ModularNetwork
 
 
@@ -45,69 +49,98 @@ class ModuleRecord:
 
 
 @dataclass
-class GrowthResult:
-    """The grown network and its history."""
+class ModuleProgress:
+    """The module being evolved: its plan position, ES state and counters."""
 
-    network: ModularNetwork
-    best_fitness: float
-    max_fitness: float
-    modules: list[ModuleRecord] = field(default_factory=list)
+    index: int
+    size: int
+    es: ESState
     generations: int = 0
     evaluations: int = 0
+    stale: int = 0
+    best: float = -float("inf")
     wall_s: float = 0.0
 
 
+@dataclass
+class GrowthState:
+    """Everything the growth loop knows between two generations."""
+
+    network: ModularNetwork
+    max_fitness: float
+    modules: list[ModuleRecord] = field(default_factory=list)
+    best_fitness: float = -float("inf")
+    generations: int = 0
+    evaluations: int = 0
+    no_gain: int = 0
+    current: ModuleProgress | None = None
+    done: bool = False
+    wall_s: float = 0.0
+
+
+GrowthResult = GrowthState
+"""The final state of a finished run: network, best fitness, per-module history."""
+
 GenerationHook = Callable[[int, int, ESState, torch.Tensor, float], None]
 ModuleHook = Callable[[ModuleRecord, ModularNetwork], None]
+CheckpointHook = Callable[[GrowthState, torch.Generator], None]
 
 
-def evolve_module(
-    settings: Settings,
-    network: ModularNetwork,
-    size: int,
-    generator: torch.Generator,
-    *,
-    on_generation: GenerationHook | None = None,
-    global_generation: int = 0,
-) -> tuple[GenomeSpec, ESState, int, int]:
-    """Evolve one new module of ``size`` neurons on top of ``network`` (5.3, 5.6 step 2).
+def _evaluate(spec: GenomeSpec, pop: Population, settings: Settings, where: str) -> torch.Tensor:
+    try:
+        return evaluate(spec, pop, settings.body)
+    except FitnessError as err:
+        raise FitnessError(f"{err} ({where})") from None
 
-    Returns the genome spec, the final ES state, the generations run and the
-    evaluations spent.  ``on_generation(global_gen, module_gen, state, fitness, evals_per_s)``
-    sees every generation's fitness.
-    """
-    body, es, plan = settings.body, settings.es, settings.growth
-    device = torch.device(settings.device)
-    spec = GenomeSpec(network, settings.placement, size, body.n_actuators).with_init(settings.init_ranges)
-    pop = es.init(spec, generator, device)
-    t0 = time.perf_counter()
-    fitness = evaluate(spec, pop, body)
-    state = es.tell(None, pop, fitness)
-    evaluations = len(pop)
-    if on_generation:
-        on_generation(global_generation, 0, state, fitness, len(pop) / max(time.perf_counter() - t0, 1e-9))
-    stale, best = 0, state.best_fitness
-    generations = 0
-    while generations < plan.generations and state.best_fitness < body.max_fitness:
-        t0 = time.perf_counter()
-        children = es.ask(state, spec, generator)
-        fitness = evaluate(spec, children, body)
-        state = es.tell(state, children, fitness)
-        generations += 1
-        evaluations += len(children)
-        if on_generation:
-            on_generation(
-                global_generation + generations,
-                generations,
-                state,
-                fitness,
-                len(children) / max(time.perf_counter() - t0, 1e-9),
-            )
-        stale = 0 if state.best_fitness > best else stale + 1
-        best = max(best, state.best_fitness)
-        if plan.module_patience is not None and stale >= plan.module_patience:
-            break
-    return spec, state, generations, evaluations
+
+def _start_module(
+    state: GrowthState, settings: Settings, generator: torch.Generator
+) -> tuple[GenomeSpec, Population, torch.Tensor]:
+    index = len(state.modules)
+    size = settings.growth.size_of(index)
+    spec = _spec(state, settings, size)
+    pop = settings.es.init(spec, generator, torch.device(settings.device))
+    fitness = _evaluate(spec, pop, settings, f"module {index + 1}, generation 0")
+    es = settings.es.tell(None, pop, fitness)
+    state.current = ModuleProgress(index=index, size=size, es=es, evaluations=len(pop), best=es.best_fitness)
+    return spec, pop, fitness
+
+
+def _spec(state: GrowthState, settings: Settings, size: int) -> GenomeSpec:
+    body = settings.body
+    return GenomeSpec(state.network, settings.placement, size, body.n_actuators).with_init(settings.init_ranges)
+
+
+def _module_finished(cur: ModuleProgress, settings: Settings) -> bool:
+    plan = settings.growth
+    if cur.generations >= plan.generations or cur.es.best_fitness >= settings.body.max_fitness:
+        return True
+    return plan.module_patience is not None and cur.stale >= plan.module_patience
+
+
+def _finish_module(state: GrowthState, spec: GenomeSpec) -> ModuleRecord:
+    cur = state.current
+    assert cur is not None
+    best = cur.es.best_fitness
+    kept = best >= state.best_fitness or not state.network.growth_modules
+    if kept:
+        state.network.add_module(spec.to_module(cur.es.parents, 0).freeze(), outputs=spec.outputs)
+    state.no_gain = 0 if best > state.best_fitness else state.no_gain + 1
+    state.best_fitness = max(state.best_fitness, best)
+    state.generations += cur.generations + 1
+    state.evaluations += cur.evaluations
+    record = ModuleRecord(cur.index + 1, cur.size, best, cur.generations + 1, cur.evaluations, kept, cur.wall_s)
+    state.modules.append(record)
+    state.current = None
+    return record
+
+
+def _growth_over(state: GrowthState, settings: Settings) -> bool:
+    return (
+        len(state.modules) >= settings.growth.n_modules
+        or state.best_fitness >= settings.body.max_fitness
+        or state.no_gain >= settings.growth.patience
+    )
 
 
 def grow_network(
@@ -115,50 +148,74 @@ def grow_network(
     *,
     on_generation: GenerationHook | None = None,
     on_module: ModuleHook | None = None,
+    on_checkpoint: CheckpointHook | None = None,
+    checkpoint_every: int = 0,
     network: ModularNetwork | None = None,
+    resume: tuple[GrowthState, torch.Tensor] | None = None,
 ) -> GrowthResult:
     """Grow a controller for ``settings.body`` module by module (thesis 5.6).
 
     Every random draw comes from one generator seeded with ``settings.seed``.
     ``network`` continues growth on top of an existing (frozen) network.
+    ``on_checkpoint(state, generator)`` is called after every module, every
+    ``checkpoint_every`` generations (0: never mid-module) and when growth ends;
+    ``resume=(state, generator_state)`` continues a checkpointed run exactly.
     """
-    start = time.perf_counter()
-    body, plan = settings.body, settings.growth
     generator = torch.Generator(device=settings.device).manual_seed(settings.seed)
-    if network is None:
-        network = ModularNetwork(neuron=settings.neuron.name, n_sensors=body.n_sensors)
-    result = GrowthResult(network=network, best_fitness=-float("inf"), max_fitness=body.max_fitness)
-    no_gain = 0
-    for index in range(plan.n_modules):
-        if result.best_fitness >= body.max_fitness or no_gain >= plan.patience:
-            break
-        size = plan.size_of(index)
+    if resume is not None:
+        state, rng = resume
+        generator.set_state(rng)
+    else:
+        net = network or ModularNetwork(neuron=settings.neuron.name, n_sensors=settings.body.n_sensors)
+        state = GrowthState(network=net, max_fitness=settings.body.max_fitness)
+        if on_checkpoint:  # a run killed at any point after this can be resumed
+            on_checkpoint(state, generator)
+    step = state.generations + (state.current.generations + 1 if state.current else 0)
+    spec = _spec(state, settings, state.current.size) if state.current else None
+    while not state.done:
         t0 = time.perf_counter()
-        spec, state, gens, evals = evolve_module(
-            settings,
-            network,
-            size,
-            generator,
-            on_generation=on_generation,
-            global_generation=result.generations + index,
-        )
-        best = state.best_fitness
-        kept = best >= result.best_fitness or not network.growth_modules
-        if kept:
-            network.add_module(spec.to_module(state.parents, 0).freeze(), outputs=spec.outputs)
-        gain = best > result.best_fitness
-        no_gain = 0 if gain else no_gain + 1
-        result.best_fitness = max(result.best_fitness, best)
-        result.generations += gens + 1
-        result.evaluations += evals
-        record = ModuleRecord(len(result.modules) + 1, size, best, gens + 1, evals, kept, time.perf_counter() - t0)
-        result.modules.append(record)
-        if on_module:
-            on_module(record, network)
-    result.wall_s = time.perf_counter() - start
-    return result
+        if state.current is None:
+            if _growth_over(state, settings):
+                state.done = True
+                if on_checkpoint:
+                    on_checkpoint(state, generator)
+                break
+            spec, pop, fitness = _start_module(state, settings, generator)
+            evals = len(pop)
+        elif _module_finished(state.current, settings):
+            assert spec is not None
+            record = _finish_module(state, spec)
+            if on_module:
+                on_module(record, state.network)
+            if on_checkpoint:
+                on_checkpoint(state, generator)
+            continue
+        else:
+            assert spec is not None
+            cur = state.current
+            children = settings.es.ask(cur.es, spec, generator)
+            where = f"module {cur.index + 1}, generation {cur.generations + 1}"
+            fitness = _evaluate(spec, children, settings, where)
+            cur.es = settings.es.tell(cur.es, children, fitness)
+            cur.generations += 1
+            cur.evaluations += len(children)
+            cur.stale = 0 if cur.es.best_fitness > cur.best else cur.stale + 1
+            cur.best = max(cur.best, cur.es.best_fitness)
+            evals = len(children)
+        cur = state.current
+        assert cur is not None
+        elapsed = time.perf_counter() - t0
+        cur.wall_s += elapsed
+        state.wall_s += elapsed
+        if on_generation:
+            on_generation(step, cur.generations, cur.es, fitness, evals / max(elapsed, 1e-9))
+        step += 1
+        mid = checkpoint_every and cur.generations and cur.generations % checkpoint_every == 0
+        if on_checkpoint and mid and not _module_finished(cur, settings):
+            on_checkpoint(state, generator)
+    return state
 
 
-def run_dir_is_fresh(path: Path) -> bool:
-    """Whether ``path`` holds no earlier run's results (nothing is ever overwritten)."""
-    return not (path / "summary.json").exists() and not (path / "network.json").exists()
+def records_as_dicts(records: list[ModuleRecord]) -> list[dict]:
+    """Module records as plain dicts (for checkpoints and summaries)."""
+    return [asdict(r) for r in records]

@@ -27,12 +27,12 @@ from __future__ import annotations
 
 import json
 import math
-import os
 from pathlib import Path
 from typing import Any
 
 import torch
 
+from torchgrow.atomic import atomic_write_text
 from torchgrow.module import GrowthModule
 from torchgrow.network import ModularNetwork
 from torchgrow.neurons import NEURONS
@@ -89,19 +89,16 @@ def network_to_dict(network: ModularNetwork, **extra: Any) -> dict[str, Any]:
 
 def save_network(path: str | Path, network: ModularNetwork, **extra: Any) -> Path:
     """Write ``network`` (plus JSON-able ``extra`` keys such as body, placement) atomically."""
-    path = Path(path)
-    text = json.dumps(network_to_dict(network, **extra), indent=1)
-    tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "w") as fh:
-        fh.write(text + "\n")
-        fh.flush()
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)
-    return path
+    return atomic_write_text(path, network_to_json(network, **extra))
+
+
+def network_to_json(network: ModularNetwork, **extra: Any) -> str:
+    """The text of a network file (what ``save_network`` writes)."""
+    return json.dumps(network_to_dict(network, **extra), indent=1) + "\n"
 
 
 class _Reader:
-    def __init__(self, path: Path) -> None:
+    def __init__(self, path: str) -> None:
         self.path = path
 
     def fail(self, what: str) -> NetworkFileError:
@@ -115,6 +112,12 @@ class _Reader:
             raise self.fail(f"{where}.{key}={value!r}: expected {getattr(kind, '__name__', kind)}")
         return value
 
+    def weight(self, conn: Any, where: str, bounds: tuple[float, float]) -> float:
+        value = self.number(conn, "weight", where)
+        if not bounds[0] <= value <= bounds[1]:
+            raise self.fail(f"{where}.weight={value}: weights must be in [{bounds[0]:g}, {bounds[1]:g}]")
+        return value
+
     def number(self, obj: Any, key: str, where: str) -> float:
         value = self.get(obj, key, (int, float), where)
         if isinstance(value, bool) or not math.isfinite(value):
@@ -125,18 +128,28 @@ class _Reader:
 def load_network(path: str | Path) -> tuple[ModularNetwork, dict[str, Any]]:
     """Read and validate a network file; return the (frozen) network and the file's dict."""
     path = Path(path)
-    r = _Reader(path)
     try:
         data = json.loads(path.read_text())
     except FileNotFoundError:
-        raise r.fail("no such network file") from None
+        raise NetworkFileError(f"{path}: no such network file") from None
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
-        raise r.fail(f"not a readable JSON network file ({err})") from None
+        raise NetworkFileError(f"{path}: not a readable JSON network file ({err})") from None
+    return network_from_dict(data, source=str(path)), data
+
+
+def network_from_dict(data: Any, *, source: str = "network") -> ModularNetwork:
+    """Validate a network file's structure and build the (frozen) network from it."""
+    r = _Reader(source)
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         raise r.fail(f"not a {FORMAT} file (format={data.get('format') if isinstance(data, dict) else None!r})")
     version = data.get("version")
     if version != VERSION:
-        raise r.fail(f"format version {version!r} is not supported; this torchgrow reads version {VERSION}")
+        hint = (
+            "it was written by a newer torchgrow; upgrade torchgrow"
+            if isinstance(version, int) and version > VERSION
+            else "re-save it with a torchgrow that reads it"
+        )
+        raise r.fail(f"format version {version!r} is not supported; this torchgrow reads version {VERSION} ({hint})")
     neuron = r.get(data, "neuron", str, "file")
     if neuron not in NEURONS:
         raise r.fail(f"neuron={neuron!r}: unknown neuron model; expected one of: {', '.join(NEURONS)}")
@@ -147,6 +160,8 @@ def load_network(path: str | Path) -> tuple[ModularNetwork, dict[str, Any]]:
     network = ModularNetwork(neuron=neuron, n_sensors=n_sensors)
     for k, mod in enumerate(r.get(data, "modules", list, "file")):
         where = f"modules[{k}]"
+        if r.get(mod, "id", int, where) != k + 1:
+            raise r.fail(f"{where}: id {mod['id']} should be {k + 1} (modules are numbered in order from 1)")
         start = r.get(mod, "start", int, where)
         size = r.get(mod, "size", int, where)
         ms = r.get(mod, "n_sensors", int, where)
@@ -187,7 +202,7 @@ def load_network(path: str | Path) -> tuple[ModularNetwork, dict[str, Any]]:
             if pm_in[to, col]:
                 raise r.fail(f"{cw}: connection {src} -> {conn['to']} is listed twice")
             pm_in[to, col] = True
-            w_in[to, col] = r.number(conn, "weight", cw)
+            w_in[to, col] = r.weight(conn, cw, model.weight_bounds)
             st_in[to, col] = r.get(conn, "on", bool, cw)
         w_out = torch.zeros(start, size)
         st_out = torch.zeros(start, size, dtype=torch.bool)
@@ -200,11 +215,8 @@ def load_network(path: str | Path) -> tuple[ModularNetwork, dict[str, Any]]:
             if pm_out[to, frm]:
                 raise r.fail(f"{cw}: connection n{conn['from']} -> {to} is listed twice")
             pm_out[to, frm] = True
-            w_out[to, frm] = r.number(conn, "weight", cw)
+            w_out[to, frm] = r.weight(conn, cw, model.weight_bounds)
             st_out[to, frm] = r.get(conn, "on", bool, cw)
-        lo, hi = model.weight_bounds
-        if bool((w_in.abs() > max(-lo, hi)).any() | (w_out.abs() > max(-lo, hi)).any()):
-            raise r.fail(f"{where}: a weight lies outside the weight bounds [{lo:g}, {hi:g}]")
         module = GrowthModule(
             neuron=neuron,
             start=start,
@@ -222,4 +234,4 @@ def load_network(path: str | Path) -> tuple[ModularNetwork, dict[str, Any]]:
     if not all(isinstance(o, int) and not isinstance(o, bool) and 0 <= o < network.n_neurons for o in outputs):
         raise r.fail(f"outputs={outputs!r}: every output must be a neuron id below {network.n_neurons}")
     network.outputs = list(outputs)
-    return network, data
+    return network

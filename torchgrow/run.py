@@ -17,12 +17,14 @@ from typing import Any, TextIO
 import torch
 from omegaconf import DictConfig, OmegaConf
 
+from torchgrow.atomic import atomic_write_text
+from torchgrow.checkpoint import Checkpointer, load_latest, rewind_events
 from torchgrow.config import ConfigError, Settings, validate
 from torchgrow.dashboard import Dashboard
 from torchgrow.engine import simulate_network
 from torchgrow.figures import fitness_per_module_figure, leg_trace_figure, save_figure
-from torchgrow.growth import GrowthResult, ModuleRecord, grow_network, run_dir_is_fresh
-from torchgrow.io import save_network
+from torchgrow.growth import GrowthResult, GrowthState, ModuleRecord, grow_network
+from torchgrow.io import network_to_json
 from torchgrow.network import ModularNetwork
 
 
@@ -42,21 +44,37 @@ def grow(cfg: DictConfig | dict, run_dir: str | Path | None = None, *, stream: T
     """Run growth as configured and write its outputs to ``run_dir``; return the summary.
 
     ``run_dir`` defaults to Hydra's output directory (or the working directory).
-    Raises ``ConfigError`` before any work if a config value is bad.
+    With ``resume=<run dir>`` in the config, the killed run in that directory is
+    continued from its newest checkpoint, with the config it was started with.
+    Raises ``ConfigError`` (or ``CheckpointError``) before any work if something is wrong.
     """
     out = stream or sys.stdout
-    settings = validate(cfg)
-    run_dir = Path(run_dir) if run_dir is not None else _hydra_dir()
-    run_dir.mkdir(parents=True, exist_ok=True)
-    if not run_dir_is_fresh(run_dir):
-        raise ConfigError(f"run directory {run_dir} already holds a run's results; choose a new one")
-    config = OmegaConf.to_container(cfg, resolve=True) if isinstance(cfg, DictConfig) else dict(cfg)
-    config.pop("hydra", None)
-    dash = Dashboard(run_dir / "tb", config)
+    resume = cfg.get("resume") if hasattr(cfg, "get") else None
+    checkpoint = None
+    if resume:
+        run_dir = Path(str(resume))
+        if (run_dir / "summary.json").exists():
+            raise ConfigError(f"resume={resume}: that run is complete (summary.json exists); nothing to resume")
+        checkpoint = load_latest(run_dir)
+        config = checkpoint.config
+        settings = validate(config)
+        rewind_events(run_dir / "tb", checkpoint.events)
+    else:
+        settings = validate(cfg)
+        run_dir = Path(run_dir) if run_dir is not None else _hydra_dir()
+        run_dir.mkdir(parents=True, exist_ok=True)
+        if not run_dir_is_fresh(run_dir):
+            raise ConfigError(f"run directory {run_dir} already holds a run's results; choose a new one")
+        config = OmegaConf.to_container(cfg, resolve=True) if isinstance(cfg, DictConfig) else dict(cfg)
+        config.pop("hydra", None)
+    dash = Dashboard(run_dir / "tb", config, resumed=checkpoint is not None)
+    ckpt = settings.checkpoint
+    saver = Checkpointer(run_dir, config=config, keep=ckpt.keep, start=checkpoint.sequence if checkpoint else 0)
     body = settings.body
     if not settings.quiet:
+        what = f"resuming {run_dir} from checkpoint {checkpoint.sequence}" if checkpoint else "torchgrow"
         print(
-            f"torchgrow: body {body.name} {body.describe()}, neuron {settings.neuron.name}, "
+            f"{what}: body {body.name} {body.describe()}, neuron {settings.neuron.name}, "
             f"placement {settings.placement.name}, seed {settings.seed}; max fitness {body.max_fitness:g}",
             file=out,
             flush=True,
@@ -74,12 +92,29 @@ def grow(cfg: DictConfig | dict, run_dir: str | Path | None = None, *, stream: T
                 flush=True,
             )
 
+    def on_checkpoint(state: GrowthState, generator: torch.Generator) -> None:
+        saver.save(state, generator, flush=dash.writer.flush)
+
     try:
-        torch.set_num_threads(max(1, torch.get_num_threads()))
-        result = grow_network(settings, on_generation=dash.generation, on_module=on_module)
-    finally:
+        result = grow_network(
+            settings,
+            on_generation=dash.generation,
+            on_module=on_module,
+            on_checkpoint=on_checkpoint,
+            checkpoint_every=ckpt.every,
+            resume=(checkpoint.state, checkpoint.rng) if checkpoint else None,
+        )
+    except Exception as err:
         dash.close()
+        raise RunError(
+            f"{err}; the run's checkpoints are kept in {saver.dir}: fix the cause and continue it with resume={run_dir}"
+        ) from err
+    dash.close()
     return _finish(settings, result, run_dir, out)
+
+
+class RunError(RuntimeError):
+    """A run failed part-way; its checkpoints are kept and the message says how to resume."""
 
 
 def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO) -> dict[str, Any]:
@@ -96,13 +131,14 @@ def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO
         ),
         run_dir / "fitness.png",
     )
-    network_file = save_network(
-        run_dir / "network.json",
+    network_file = run_dir / "network.json"
+    network_text = network_to_json(
         network,
         placement=settings.placement.name,
         body=body.describe(),
         meta={"seed": settings.seed, "fitness": float(sim.fitness[0])},
     )
+    atomic_write_text(network_file, network_text)
     summary = {
         "best_fitness": result.best_fitness,
         "max_fitness": result.max_fitness,
@@ -122,7 +158,7 @@ def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO
         "placement": settings.placement.name,
         "network_file": network_file.name,
     }
-    (run_dir / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")
+    atomic_write_text(run_dir / "summary.json", json.dumps(summary, indent=1) + "\n")
     if not settings.quiet:
         print(
             f"done: best {result.best_fitness:g} / {result.max_fitness:g} with {network.n_neurons} neurons "
@@ -132,6 +168,12 @@ def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO
         )
         print(f"run dir: {run_dir.resolve()}", file=out, flush=True)
     return summary
+
+
+def run_dir_is_fresh(path: Path) -> bool:
+    """Whether ``path`` holds no earlier run (results or checkpoints): nothing is ever overwritten."""
+    taken = ("summary.json", "network.json", "checkpoints", "tb")
+    return not any((path / name).exists() for name in taken)
 
 
 def _hydra_dir() -> Path:

@@ -1,4 +1,8 @@
 # (mu + lambda) evolution strategy, thesis 5.3 defaults.
+defaults:
+  - /schema/es/es@_here_
+  - _self_
+
 mu: 100              # parents
 lam: 600             # children per generation (population 700)
 crossover_p: 0.85    # crossover between two elite parents, else a copy

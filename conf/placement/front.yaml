@@ -1,2 +1,6 @@
 # Placement policy 'front' (thesis 6.4); see torchgrow/placement.py.
+defaults:
+  - /schema/placement/placement@_here_
+  - _self_
+
 name: front

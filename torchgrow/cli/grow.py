@@ -12,10 +12,10 @@ from pathlib import Path
 import hydra
 from omegaconf import DictConfig
 
+from torchgrow.checkpoint import CheckpointError
 from torchgrow.config import ConfigError
 from torchgrow.io import NetworkFileError
-from torchgrow.run import grow
-
+from torchgrow.run import RunError, grow
 
 CONF_DIR = str(Path(__file__).resolve().parents[2] / "conf")
 """The project's Hydra config tree (``conf/`` beside the package, as in a checkout or editable install)."""
@@ -26,10 +26,33 @@ def main(cfg: DictConfig) -> None:
     """Run ``torchgrow.grow`` on the composed config (thesis 5.6)."""
     try:
         grow(cfg)
-    except (ConfigError, NetworkFileError) as err:
+    except (ConfigError, NetworkFileError, CheckpointError) as err:
         print(f"error: {err}", file=sys.stderr)
         sys.exit(2)
+    except RunError as err:
+        print(f"error: {err}", file=sys.stderr)
+        sys.exit(1)
+
+
+def resume_arguments(argv: list[str]) -> list[str]:
+    """With ``resume=DIR``, run Hydra in DIR and write no new ``.hydra/`` there (nothing is overwritten)."""
+    dirs = [a.split("=", 1)[1] for a in argv if a.startswith("resume=")]
+    if not dirs or any(a.startswith(("hydra.run.dir=", "-m", "--multirun")) for a in argv):
+        return argv
+    return [
+        *argv,
+        f"hydra.run.dir={dirs[-1]}",
+        "hydra.output_subdir=null",
+        "hydra/job_logging=none",
+        "hydra/hydra_logging=none",
+    ]
+
+
+def run() -> None:
+    """Console entry point: ``main`` with the resume arguments applied."""
+    sys.argv = [sys.argv[0], *resume_arguments(sys.argv[1:])]
+    main()
 
 
 if __name__ == "__main__":
-    main()
+    run()

@@ -1,0 +1,158 @@
+"""``torchgrow-simulate`` / ``python scripts/simulate.py NETWORK_FILE [KEY=VALUE ...]`` (thesis appendix E).
+
+The thesis' "Simulate Network": load a saved network, run it on the body it was
+grown for (the body recorded in the file, changed by ``KEY=VALUE`` overrides
+such as ``body.actuator=50`` or ``steps=1000``), print the fitness and write
+the figures of the simulation: the leg trace for a legged body.
+
+The leg trace is written to ``--out`` or, by default, beside the network file
+as ``<name>_legs.png``; an existing file is never overwritten (the default
+picks a free name, an explicit ``--out`` that exists is refused).  Errors (a
+missing or malformed file, a bad override) print one line and exit with 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import inspect
+import sys
+from pathlib import Path
+from typing import Any, TextIO
+
+import torch
+import yaml
+from matplotlib.figure import Figure
+
+from torchgrow.bodies import BODIES, Body, make_body
+from torchgrow.engine import Simulation, simulate_network
+from torchgrow.figures import body_legs_figure, save_figure
+from torchgrow.io import NetworkFileError, load_network
+
+
+class UsageError(ValueError):
+    """A bad command-line argument or override."""
+
+
+def parse_overrides(items: list[str]) -> dict[str, Any]:
+    """``["body.actuator=50", "steps=1000"]`` -> ``{"actuator": 50, "steps": 1000}`` (values read as YAML)."""
+    out: dict[str, Any] = {}
+    for item in items:
+        key, sep, text = item.partition("=")
+        key = key.strip().removeprefix("body.")
+        if not sep or not key or "." in key:
+            raise UsageError(f"override {item!r}: expected body.KEY=VALUE (or KEY=VALUE), e.g. body.actuator=50")
+        try:
+            out[key] = yaml.safe_load(text) if text.strip() else None
+        except yaml.YAMLError as err:
+            raise UsageError(f"override {item!r}: cannot read the value ({err.__class__.__name__})") from None
+    return out
+
+
+def build_body(recorded: Any, overrides: dict[str, Any], where: str) -> Body:
+    """The body recorded in a network file (its ``describe()`` dict), with ``overrides`` applied."""
+    info = dict(recorded) if isinstance(recorded, dict) else {}
+    name = overrides.pop("name", info.get("name"))
+    if name is None:
+        raise UsageError(f"{where}: the file records no body; name one with body.name=NAME")
+    if name not in BODIES:
+        raise UsageError(f"body.name={name!r}: unknown body; expected one of: {', '.join(BODIES)}")
+    accepted = [
+        p.name
+        for p in inspect.signature(BODIES[name]).parameters.values()
+        if p.kind in (p.KEYWORD_ONLY, p.POSITIONAL_OR_KEYWORD)
+    ]
+    unknown = sorted(set(overrides) - set(accepted))
+    if unknown:
+        raise UsageError(f"unknown body key {unknown[0]!r}; body {name!r} accepts: {', '.join(accepted) or 'none'}")
+    settings = {k: v for k, v in info.items() if k in accepted} | overrides
+    try:
+        return make_body(name, **settings)
+    except (TypeError, ValueError) as err:
+        raise UsageError(f"body {name!r} with {settings}: {err}") from None
+
+
+def output_figures(body: Body, sim: Simulation, *, title: str) -> dict[str, Figure]:
+    """The figures of one simulation by name: ``legs`` (leg trace) for a body with joints.
+
+    This is the hook for bodies of other kinds: a vision body (thesis ch. 7)
+    would add its output-per-pattern figure here, keyed by its own name.
+    """
+    figures: dict[str, Figure] = {}
+    if sim.positions.ndim == 3 and sim.positions.shape[-1] > 0:
+        figures["legs"] = body_legs_figure(body, sim.positions[:, 0], title=title)
+    return figures
+
+
+def free_path(path: Path) -> Path:
+    """``path`` if nothing is there, else ``<stem>_2<suffix>``, ``<stem>_3<suffix>``, ..."""
+    k = 2
+    candidate = path
+    while candidate.exists():
+        candidate = path.with_name(f"{path.stem}_{k}{path.suffix}")
+        k += 1
+    return candidate
+
+
+def _targets(names: list[str], out: Path | None, network_file: Path) -> dict[str, Path]:
+    if out is not None:
+        paths = {n: out if i == 0 else out.with_name(f"{out.stem}_{n}{out.suffix}") for i, n in enumerate(names)}
+        taken = [str(p) for p in paths.values() if p.exists()]
+        if taken:
+            raise UsageError(f"--out {taken[0]} already exists; choose another path (nothing is overwritten)")
+        return paths
+    return {n: free_path(network_file.with_name(f"{network_file.stem}_{n}.png")) for n in names}
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="torchgrow-simulate",
+        description="Simulate a saved network on its body, print the fitness and write the leg trace "
+        "(thesis appendix E 'Simulate Network').",
+    )
+    p.add_argument("network_file", type=Path, help="a network.json written by a run (docs/network-format.md)")
+    p.add_argument("overrides", nargs="*", help="body overrides, e.g. body.actuator=50 steps=1000")
+    p.add_argument("--out", type=Path, default=None, help="leg-trace PNG (default: beside the network file)")
+    p.add_argument("--device", default="cpu", help="cpu or cuda (default cpu)")
+    return p
+
+
+def run(argv: list[str] | None = None, *, stream: TextIO | None = None) -> int:
+    """Run the command on ``argv``; return the exit status (0, or 2 after a one-line error)."""
+    out = stream or sys.stdout
+    args = _parser().parse_args(argv)
+    try:
+        network, data = load_network(args.network_file)
+        body = build_body(data.get("body"), parse_overrides(args.overrides), str(args.network_file))
+        if args.device != "cpu" and not (args.device.startswith("cuda") and torch.cuda.is_available()):
+            raise UsageError(f"--device {args.device}: not available here; use --device cpu")
+        try:
+            sim = simulate_network(network, body, device=args.device)
+        except ValueError as err:
+            raise UsageError(f"{args.network_file}: {err}") from None
+        fitness = float(sim.fitness[0])
+        plan = ":".join(map(str, network.module_sizes)) or "-"
+        title = f"{len(network.growth_modules)} modules, {plan}, distance {fitness:g}"
+        figures = output_figures(body, sim, title=title)
+        targets = _targets(list(figures), args.out, args.network_file)
+    except (NetworkFileError, UsageError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    recorded = data.get("meta", {}).get("fitness") if isinstance(data.get("meta"), dict) else None
+    print(f"network: {args.network_file} ({plan}, {network.n_neurons} neurons, {network.neuron})", file=out)
+    print(f"body: {body.name} {body.describe()}", file=out)
+    note = f" (the file records {recorded:g})" if isinstance(recorded, (int, float)) else ""
+    print(f"fitness: {fitness:g} / {body.max_fitness:g}{note}", file=out)
+    if not args.overrides and isinstance(recorded, (int, float)) and recorded != fitness:
+        print("warning: the fitness differs from the one the file records for this body", file=sys.stderr)
+    for name, fig in figures.items():
+        print(f"{name}: {save_figure(fig, targets[name])}", file=out)
+    return 0
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Console entry point: exit with ``run``'s status."""
+    sys.exit(run(argv))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,83 @@
+"""Console progress of a growth run: a live bar per module on a terminal, one line per module otherwise (5.6).
+
+On a terminal each module shows a ``tqdm`` bar over its generation budget with
+the best and mean fitness of the latest generation and the evaluation rate;
+when the module ends the bar gives way to the module's one-line summary.  When
+the stream is not a terminal (a log file, a pipe, a cluster job) only the
+summary line is printed, exactly one per module::
+
+    module 1: 2 neurons, best 448 / 454, 51 generations, 2.6 s
+
+``quiet=True`` prints nothing.
+"""
+
+from __future__ import annotations
+
+import sys
+from typing import TextIO
+
+from tqdm import tqdm
+
+from torchgrow.growth import ModuleRecord
+
+
+def module_line(record: ModuleRecord, max_fitness: float) -> str:
+    """The one-line summary of a finished module (the thesis' fitness after each module, 6.2)."""
+    note = "" if record.kept else " (discarded: below the network's best)"
+    return (
+        f"module {record.index}: {record.size} neurons, best {record.best_fitness:g} / {max_fitness:g}, "
+        f"{record.generations} generations, {record.wall_s:.1f} s{note}"
+    )
+
+
+class Progress:
+    """Reports the growth loop's modules and generations on ``stream`` (default stdout), thesis 5.6."""
+
+    def __init__(self, *, quiet: bool, stream: TextIO | None = None, max_fitness: float) -> None:
+        self.quiet = quiet
+        self.stream = stream if stream is not None else sys.stdout
+        self.max_fitness = max_fitness
+        isatty = getattr(self.stream, "isatty", None)
+        self.live = not quiet and bool(isatty and isatty())
+        self._bar: tqdm | None = None
+
+    def module_start(self, index: int, size: int, generations: int) -> None:
+        """A new module of ``size`` neurons starts; ``generations`` is its budget after the first population."""
+        self._close_bar()
+        if self.live:
+            self._bar = tqdm(
+                total=generations,
+                desc=f"module {index} ({size} neurons)",
+                file=self.stream,
+                leave=False,
+                dynamic_ncols=True,
+                unit="gen",
+                bar_format="{desc}: {n_fmt}/{total_fmt} gen |{bar}| {elapsed}<{remaining}{postfix}",
+            )
+
+    def generation(self, module_gen: int, best: float, mean: float, evals_per_s: float) -> None:
+        """Generation ``module_gen`` of the current module (0: its first population) was evaluated."""
+        if not self.live:
+            return
+        if self._bar is None:  # a generation outside module_start: show a bar without a known budget
+            self._bar = tqdm(total=None, desc="module", file=self.stream, leave=False, unit="gen")
+        self._bar.n = module_gen
+        self._bar.set_postfix_str(
+            f"best {best:g} / {self.max_fitness:g}, mean {mean:.1f}, {evals_per_s:,.0f} evals/s", refresh=False
+        )
+        self._bar.refresh()
+
+    def module_end(self, record: ModuleRecord) -> None:
+        """The module is finished: replace its bar by the one-line summary."""
+        self._close_bar()
+        if not self.quiet:
+            print(module_line(record, self.max_fitness), file=self.stream, flush=True)
+
+    def close(self) -> None:
+        """Remove a bar left open (a run that stopped inside a module)."""
+        self._close_bar()
+
+    def _close_bar(self) -> None:
+        if self._bar is not None:
+            self._bar.close()
+            self._bar = None
