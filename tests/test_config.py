@@ -56,3 +56,49 @@ def test_every_config_option_composes_and_validates():
 def test_a_single_number_starts_every_neuron_there():
     settings = validate(OmegaConf.create(tiny_config(**{"neuron.alpha": 0.5})))
     assert settings.init_ranges["alpha"] == (0.5, 0.5)
+
+
+@pytest.mark.parametrize(
+    "override,message",
+    [
+        ("es.typo=1", "Key 'typo' not in 'ESSchema'"),
+        ("body.legs=3", "Key 'legs' not in 'BipedSchema'"),
+        ("seed=abc", "Value 'abc' of type 'str' could not be converted to Integer"),
+        ("growth.module_sizes=[2,x]", "could not be converted to Integer"),
+        ("checkpoint.every=-1", "checkpoint.every=-1: must be >= 0"),
+        ("neuron=mmm", None),
+    ],
+)
+def test_schema_errors_from_the_command_line(override, message, tmp_path):
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    proc = subprocess.run(
+        [
+            sys.executable,
+            str(root / "scripts" / "grow.py"),
+            override,
+            "growth.generations=0",
+            "es.mu=2",
+            "es.lam=2",
+            "quiet=true",
+            f"hydra.run.dir={tmp_path}",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        cwd=root,
+    )
+    if message is None:
+        assert proc.returncode == 0, proc.stderr
+        return
+    assert proc.returncode != 0
+    assert message in proc.stderr and "Traceback" not in proc.stderr
+    assert not (tmp_path / "summary.json").exists()
+
+
+def test_checkpoint_group_values_are_checked():
+    with pytest.raises(ConfigError, match="checkpoint.keep=0: must be >= 1"):
+        validate(OmegaConf.create(tiny_config(checkpoint={"every": 1, "keep": 0})))

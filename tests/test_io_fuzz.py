@@ -71,7 +71,7 @@ def test_truncated_files(saved, tmp_path, cut):
 def test_bit_flipped_files(saved, tmp_path, positions, bits):
     path, original = saved
     data = bytearray(original)
-    for p, b in zip(positions, bits):
+    for p, b in zip(positions, bits, strict=False):
         data[p % len(data)] ^= 1 << b
     _check(tmp_path / "b.json", bytes(data), original)
 
