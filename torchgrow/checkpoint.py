@@ -28,7 +28,7 @@ import torch
 from torchgrow.atomic import fsync_dir
 from torchgrow.es import ESState
 from torchgrow.genome import Population
-from torchgrow.growth import GrowthState, ModuleProgress, ModuleRecord, records_as_dicts
+from torchgrow.growth import GrowthState, ModuleProgress, ModuleRecord, StageRecord, records_as_dicts
 from torchgrow.io import network_from_dict, network_to_dict
 
 CHECKPOINT_VERSION = 1
@@ -77,6 +77,8 @@ def _state_to_dict(state: GrowthState) -> dict[str, Any]:
         "done": state.done,
         "wall_s": state.wall_s,
         "current": current,
+        "stage": state.stage,
+        "stages": records_as_dicts(state.stages),
     }
 
 
@@ -91,6 +93,8 @@ def _state_from_dict(data: dict[str, Any], device: str) -> GrowthState:
         no_gain=data["no_gain"],
         done=data["done"],
         wall_s=data["wall_s"],
+        stage=data["stage"],
+        stages=[StageRecord(**r) for r in data["stages"]],
     )
     cur = data["current"]
     if cur is not None:

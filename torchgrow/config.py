@@ -11,7 +11,7 @@ whose message names the key, the value and what is allowed.  The groups are
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
@@ -59,8 +59,23 @@ class CheckpointPlan:
 
 
 @dataclass(frozen=True)
+class Stage:
+    """One stage of a deconstraint curriculum: a body, a placement and a module plan (5.5, 5.6)."""
+
+    name: str
+    body: Body
+    placement: Placement
+    growth: GrowthPlan
+
+
+@dataclass(frozen=True)
 class Settings:
-    """A validated run configuration with its objects built."""
+    """A validated run configuration with its objects built.
+
+    ``body``, ``placement`` and ``growth`` are those of the stage being grown;
+    ``stages`` is the whole curriculum (one stage when the config names none) and
+    ``for_stage(k)`` the settings of stage k.
+    """
 
     body: Body
     neuron: NeuronModel
@@ -72,6 +87,12 @@ class Settings:
     device: str
     quiet: bool
     checkpoint: CheckpointPlan = CheckpointPlan()
+    stages: tuple[Stage, ...] = ()
+
+    def for_stage(self, index: int) -> Settings:
+        """The settings with stage ``index``'s body, placement and module plan."""
+        st = self.stages[index]
+        return replace(self, body=st.body, placement=st.placement, growth=st.growth)
 
 
 def _container(cfg: DictConfig | dict, key: str) -> dict[str, Any]:
@@ -176,9 +197,54 @@ def _growth(data: dict[str, Any]) -> GrowthPlan:
     )
 
 
+def _stages(cfg: DictConfig | dict, *, body_cfg: dict, placement: str, growth_cfg: dict) -> tuple[Stage, ...]:
+    """The curriculum: ``stages`` entries merged onto the top-level body, placement and growth."""
+    raw = cfg.get("stages")
+    if raw is None:
+        return (Stage("main", _body(dict(body_cfg)), Placement(placement), _growth(dict(growth_cfg))),)
+    entries = OmegaConf.to_container(raw, resolve=True) if not isinstance(raw, list) else raw
+    if not isinstance(entries, list) or not entries:
+        raise ConfigError(f"stages={entries!r}: expected a non-empty list of stages")
+    out = []
+    for k, entry in enumerate(entries):
+        where = f"stages[{k}]"
+        if not isinstance(entry, dict):
+            raise ConfigError(f"{where}={entry!r}: expected a mapping with name, body, placement, growth")
+        _unknown(where, entry, {"name", "body", "placement", "growth"})
+        name = entry.get("name", f"stage{k + 1}")
+        try:
+            body = _body({**body_cfg, **(entry.get("body") or {})})
+            growth = _growth({**growth_cfg, **(entry.get("growth") or {})})
+        except ConfigError as err:
+            raise ConfigError(f"{where} ({name}): {err}") from None
+        pl = entry.get("placement", placement)
+        if pl not in PLACEMENTS:
+            raise ConfigError(f"{where}.placement={pl!r}: unknown placement; expected one of: {', '.join(PLACEMENTS)}")
+        if out and body.n_actuators < out[-1].body.n_actuators:
+            raise ConfigError(
+                f"{where} ({name}): its body has {body.n_actuators} actuators, fewer than the "
+                f"{out[-1].body.n_actuators} of the stage before; deconstraint only adds actuators"
+            )
+        out.append(Stage(str(name), body, Placement(pl), growth))
+    return tuple(out)
+
+
 def validate(cfg: DictConfig | dict) -> Settings:
     """Check a composed config and build its objects; raise ``ConfigError`` on any bad value."""
-    top = {"body", "neuron", "placement", "es", "growth", "seed", "device", "quiet", "hydra", "checkpoint", "resume"}
+    top = {
+        "body",
+        "neuron",
+        "placement",
+        "es",
+        "growth",
+        "seed",
+        "device",
+        "quiet",
+        "hydra",
+        "checkpoint",
+        "resume",
+        "stages",
+    }
     keys = set(cfg.keys())
     _unknown("config", {k: None for k in keys}, top)
     body = _body(_container(cfg, "body"))
@@ -209,15 +275,18 @@ def validate(cfg: DictConfig | dict) -> Settings:
         every=_int("checkpoint.every", ck.get("every", 10), low=0),
         keep=_int("checkpoint.keep", ck.get("keep", 3), low=1),
     )
+    stages = _stages(cfg, body_cfg=_container(cfg, "body"), placement=pl["name"], growth_cfg=_container(cfg, "growth"))
+    first = stages[0]
     return Settings(
-        body,
+        first.body,
         model,
         ranges,
-        Placement(pl["name"]),
+        first.placement,
         es,
-        growth,
+        first.growth,
         seed,
         device,
         quiet,
-        checkpoint,  # type: ignore[arg-type]
+        checkpoint,
+        stages,  # type: ignore[arg-type]
     )

@@ -84,6 +84,8 @@ def fitness_per_module_figure(
         ax.plot(lost, [fitness[i - 1] for i in lost], "o", mfc="white", color="tab:blue", label="discarded module")
     if max_fitness is not None:
         ax.axhline(max_fitness, color="grey", ls="--", lw=1, label=f"maximum {max_fitness:g}")
+        if min(fitness, default=0.0) >= 0:
+            ax.set_ylim(0, 1.05 * max_fitness)  # the whole scale, as the thesis plots distance
     ax.set_xticks(x, [":".join(map(str, sizes[:i])) for i in x], fontsize=8)
     ax.set_xlabel("modules")
     ax.set_ylabel("best fitness (distance)")

@@ -61,10 +61,19 @@ class GenomeSpec:
         if n < 1:
             raise ValueError(f"a module needs at least one neuron, got {n}")
         first = not network.growth_modules
+        wired = len(network.outputs)
+        if not first and wired > n_actuators:
+            raise ValueError(f"the network drives {wired} actuators, the body has only {n_actuators}")
+        extra = 0 if first else n_actuators - wired  # new actuators of a deconstrained body (7.3)
         if (first or placement.outputs_from_new) and n < n_actuators:
             where = "the first module" if first else f"a {placement.name}-placed module"
             raise ValueError(
                 f"{where} drives the outputs and needs >= {n_actuators} neurons (one per actuator), got {n}"
+            )
+        if extra and n < extra:
+            raise ValueError(
+                f"the body has {extra} new actuators: the first module on it needs >= {extra} neurons "
+                f"(one per new actuator), got {n}"
             )
         self.network = network
         self.placement = placement
@@ -81,8 +90,8 @@ class GenomeSpec:
         self.n_param_genes = len(self.model.params) * n
         if first or placement.outputs_from_new:
             self.outputs = list(range(self.start, self.start + n_actuators))
-        else:
-            self.outputs = list(network.outputs)
+        else:  # earlier outputs stay; new actuators are wired to this module's first neurons
+            self.outputs = list(network.outputs) + list(range(self.start, self.start + extra))
         lo, hi, ilo, ihi = [], [], [], []
         for spec in self.model.params:
             lo += [spec.bounds[0]] * n

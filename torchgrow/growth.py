@@ -46,6 +46,20 @@ class ModuleRecord:
     evaluations: int
     kept: bool
     wall_s: float
+    stage: int = 0
+
+
+@dataclass
+class StageRecord:
+    """What one stage of the curriculum gave (5.5: a body mastered, then deconstrained)."""
+
+    name: str
+    best_fitness: float
+    max_fitness: float
+    module_sizes: list[int]
+    generations: int
+    evaluations: int
+    wall_s: float
 
 
 @dataclass
@@ -76,6 +90,12 @@ class GrowthState:
     current: ModuleProgress | None = None
     done: bool = False
     wall_s: float = 0.0
+    stage: int = 0
+    stages: list[StageRecord] = field(default_factory=list)
+
+    def stage_modules(self) -> list[ModuleRecord]:
+        """The records of the modules grown in the current stage."""
+        return [m for m in self.modules if m.stage == self.stage]
 
 
 GrowthResult = GrowthState
@@ -97,7 +117,7 @@ def _start_module(
     state: GrowthState, settings: Settings, generator: torch.Generator
 ) -> tuple[GenomeSpec, Population, torch.Tensor]:
     index = len(state.modules)
-    size = settings.growth.size_of(index)
+    size = settings.growth.size_of(len(state.stage_modules()))
     spec = _spec(state, settings, size)
     pop = settings.es.init(spec, generator, torch.device(settings.device))
     fitness = _evaluate(spec, pop, settings, f"module {index + 1}, generation 0")
@@ -129,18 +149,35 @@ def _finish_module(state: GrowthState, spec: GenomeSpec) -> ModuleRecord:
     state.best_fitness = max(state.best_fitness, best)
     state.generations += cur.generations + 1
     state.evaluations += cur.evaluations
-    record = ModuleRecord(cur.index + 1, cur.size, best, cur.generations + 1, cur.evaluations, kept, cur.wall_s)
+    record = ModuleRecord(
+        cur.index + 1, cur.size, best, cur.generations + 1, cur.evaluations, kept, cur.wall_s, state.stage
+    )
     state.modules.append(record)
     state.current = None
     return record
 
 
-def _growth_over(state: GrowthState, settings: Settings) -> bool:
+def _stage_over(state: GrowthState, settings: Settings) -> bool:
     return (
-        len(state.modules) >= settings.growth.n_modules
+        len(state.stage_modules()) >= settings.growth.n_modules
         or state.best_fitness >= settings.body.max_fitness
         or state.no_gain >= settings.growth.patience
     )
+
+
+def _finish_stage(state: GrowthState, settings: Settings) -> StageRecord:
+    mods = state.stage_modules()
+    record = StageRecord(
+        name=settings.stages[state.stage].name if settings.stages else "main",
+        best_fitness=state.best_fitness,
+        max_fitness=settings.body.max_fitness,
+        module_sizes=[m.size for m in mods if m.kept],
+        generations=sum(m.generations for m in mods),
+        evaluations=sum(m.evaluations for m in mods),
+        wall_s=sum(m.wall_s for m in mods),
+    )
+    state.stages.append(record)
+    return record
 
 
 def grow_network(
@@ -162,27 +199,40 @@ def grow_network(
     ``resume=(state, generator_state)`` continues a checkpointed run exactly.
     """
     generator = torch.Generator(device=settings.device).manual_seed(settings.seed)
+    n_stages = max(len(settings.stages), 1)
+
+    def staged(k: int) -> Settings:
+        return settings.for_stage(k) if settings.stages else settings
+
     if resume is not None:
         state, rng = resume
         generator.set_state(rng)
     else:
         net = network or ModularNetwork(neuron=settings.neuron.name, n_sensors=settings.body.n_sensors)
-        state = GrowthState(network=net, max_fitness=settings.body.max_fitness)
+        state = GrowthState(network=net, max_fitness=settings.body.max_fitness)  # stage 0's body
         if on_checkpoint:  # a run killed at any point after this can be resumed
             on_checkpoint(state, generator)
     step = state.generations + (state.current.generations + 1 if state.current else 0)
-    spec = _spec(state, settings, state.current.size) if state.current else None
+    stage = staged(state.stage)
+    spec = _spec(state, stage, state.current.size) if state.current else None
     while not state.done:
         t0 = time.perf_counter()
+        stage = staged(state.stage)
         if state.current is None:
-            if _growth_over(state, settings):
-                state.done = True
+            if _stage_over(state, stage):
+                _finish_stage(state, stage)
+                if state.stage + 1 < n_stages:  # deconstrain: the next body, on top of the frozen network
+                    state.stage += 1
+                    state.best_fitness, state.no_gain = -float("inf"), 0
+                    state.max_fitness = settings.stages[state.stage].body.max_fitness
+                else:
+                    state.done = True
                 if on_checkpoint:
                     on_checkpoint(state, generator)
-                break
-            spec, pop, fitness = _start_module(state, settings, generator)
+                continue
+            spec, pop, fitness = _start_module(state, stage, generator)
             evals = len(pop)
-        elif _module_finished(state.current, settings):
+        elif _module_finished(state.current, stage):
             assert spec is not None
             record = _finish_module(state, spec)
             if on_module:
@@ -195,7 +245,7 @@ def grow_network(
             cur = state.current
             children = settings.es.ask(cur.es, spec, generator)
             where = f"module {cur.index + 1}, generation {cur.generations + 1}"
-            fitness = _evaluate(spec, children, settings, where)
+            fitness = _evaluate(spec, children, stage, where)
             cur.es = settings.es.tell(cur.es, children, fitness)
             cur.generations += 1
             cur.evaluations += len(children)
@@ -211,11 +261,11 @@ def grow_network(
             on_generation(step, cur.generations, cur.es, fitness, evals / max(elapsed, 1e-9))
         step += 1
         mid = checkpoint_every and cur.generations and cur.generations % checkpoint_every == 0
-        if on_checkpoint and mid and not _module_finished(cur, settings):
+        if on_checkpoint and mid and not _module_finished(cur, stage):
             on_checkpoint(state, generator)
     return state
 
 
-def records_as_dicts(records: list[ModuleRecord]) -> list[dict]:
-    """Module records as plain dicts (for checkpoints and summaries)."""
+def records_as_dicts(records: list[ModuleRecord] | list[StageRecord]) -> list[dict]:
+    """Module or stage records as plain dicts (for checkpoints and summaries)."""
     return [asdict(r) for r in records]

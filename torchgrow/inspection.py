@@ -17,6 +17,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import numpy as np
+
 from torchgrow.network import ModularNetwork
 
 MODULE_COLOURS = (
@@ -95,7 +97,8 @@ def _ids(values: Sequence[int], first_id: int) -> str:
 
 
 def _number(value: float) -> str:
-    return f"{value:.4g}"
+    """The shortest text that reads back as the same float32 (so 0.99999994 never shows as 1)."""
+    return np.format_float_positional(np.float32(value + 0.0), unique=True, trim="-")
 
 
 def module_table(network: ModularNetwork, *, first_id: int = 0) -> str:

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import sys
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any, TextIO
 
@@ -80,14 +81,26 @@ def grow(cfg: DictConfig | dict, run_dir: str | Path | None = None, *, stream: T
             flush=True,
         )
 
+    shown_stage = [checkpoint.state.stage if checkpoint else -1]
+
     def on_module(record: ModuleRecord, network: ModularNetwork) -> None:
-        _, fig = _legs(settings, network, f"{len(network.growth_modules)} modules, {_plan(network.module_sizes)}")
+        stage = _stage(settings, record.stage)
+        _, fig = _legs(stage, network, f"{len(network.growth_modules)} modules, {_plan(network.module_sizes)}")
         dash.module(record, network, fig)
         if not settings.quiet:
+            if len(settings.stages) > 1 and record.stage != shown_stage[0]:
+                shown_stage[0] = record.stage
+                st = settings.stages[record.stage]
+                print(
+                    f"stage {record.stage + 1} ({st.name}): body {st.body.describe()}, placement "
+                    f"{st.placement.name}, max fitness {st.body.max_fitness:g}",
+                    file=out,
+                    flush=True,
+                )
             note = "" if record.kept else " (discarded: below the network's best)"
             print(
                 f"module {record.index}: {record.size} neurons, best {record.best_fitness:g} / "
-                f"{body.max_fitness:g}, {record.generations} generations, {record.wall_s:.1f} s{note}",
+                f"{stage.body.max_fitness:g}, {record.generations} generations, {record.wall_s:.1f} s{note}",
                 file=out,
                 flush=True,
             )
@@ -117,7 +130,12 @@ class RunError(RuntimeError):
     """A run failed part-way; its checkpoints are kept and the message says how to resume."""
 
 
+def _stage(settings: Settings, index: int) -> Settings:
+    return settings.for_stage(index) if settings.stages else settings
+
+
 def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO) -> dict[str, Any]:
+    settings = _stage(settings, result.stage)  # the top-level fields describe the last stage
     network, body = result.network, settings.body
     sim, fig = _legs(
         settings,
@@ -135,7 +153,7 @@ def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO
     network_text = network_to_json(
         network,
         placement=settings.placement.name,
-        body=body.describe(),
+        body={**body.describe(), "settings": _settings_of(body)},
         meta={"seed": settings.seed, "fitness": float(sim.fitness[0])},
     )
     atomic_write_text(network_file, network_text)
@@ -157,6 +175,7 @@ def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO
         "neuron": settings.neuron.name,
         "placement": settings.placement.name,
         "network_file": network_file.name,
+        "stages": [{k: v for k, v in asdict(st).items() if k != "wall_s"} for st in result.stages],
     }
     atomic_write_text(run_dir / "summary.json", json.dumps(summary, indent=1) + "\n")
     if not settings.quiet:
@@ -168,6 +187,12 @@ def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO
         )
         print(f"run dir: {run_dir.resolve()}", file=out, flush=True)
     return summary
+
+
+def _settings_of(body: Any) -> dict[str, Any]:
+    """Keyword arguments that rebuild ``body`` with ``make_body(name, **settings)``."""
+    settings = getattr(body, "settings", None)
+    return settings() if callable(settings) else {"steps": body.steps}
 
 
 def run_dir_is_fresh(path: Path) -> bool:

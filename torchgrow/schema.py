@@ -4,7 +4,7 @@ Hydra merges each YAML option onto its schema, so an unknown key or a value of
 the wrong type fails at composition, before any work, with Hydra's message
 naming the key and the value.  Ranges and cross-field rules (alpha < 1, more
 children than zero, ...) are checked next by ``torchgrow.config.validate``.
-The schemas live in the ConfigStore group ``schema/`` (``schema/body/biped``,
+The schemas live in the ConfigStore group ``schema/`` (``schema/body/legged``,
 ``schema/neuron/{sadm,mmm,mp}``, ``schema/placement/placement``, ``schema/es/es``),
 so they do not show up as options of the groups they check; each YAML option
 names its schema in its defaults list (``- /schema/body/biped@_here_``), and
@@ -22,12 +22,17 @@ from omegaconf import MISSING
 
 
 @dataclass
-class BipedSchema:
-    """``body=biped`` (thesis 5.4)."""
+class LeggedSchema:
+    """``body=biped|quadruped|legged``: legs, gait, actuator model (5.4, 6.3, 7.3)."""
 
     name: str = "biped"
+    legs: Any = 2
+    gait: Any = "walk"
     actuator: int = 180
+    range: int = 1
+    dof: int = 1
     steps: int = 500
+    max_fitness: Optional[float] = None  # noqa: UP045
 
 
 @dataclass
@@ -112,13 +117,14 @@ class TorchgrowSchema:
     device: str = "cpu"
     quiet: bool = False
     resume: Optional[str] = None  # noqa: UP045
+    stages: Optional[List[Any]] = None  # noqa: UP006, UP045 -- a deconstraint curriculum (see config.py)
 
 
 def register() -> None:
     """Store every schema in Hydra's ConfigStore (idempotent)."""
     cs = ConfigStore.instance()
     cs.store(name="torchgrow_schema", node=TorchgrowSchema)
-    cs.store(group="schema/body", name="biped", node=BipedSchema)
+    cs.store(group="schema/body", name="legged", node=LeggedSchema)
     cs.store(group="schema/neuron", name="sadm", node=SadmSchema)
     cs.store(group="schema/neuron", name="mmm", node=MmmSchema)
     cs.store(group="schema/neuron", name="mp", node=MpSchema)

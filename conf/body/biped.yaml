@@ -1,10 +1,15 @@
-# The biped, one active + one passive DOF per leg (thesis 5.4, 6.2).
-# actuator 180: 180 positions, ground contact (range 1) 45-135, Figs. 6-6 to 6-10.
-# actuator 50:  50 positions, ground contact 10-40, Fig. 5-8 and 6.4.
+# The biped (thesis 5.4, 6.2): two legs, walking gait {left},{right} in anti-phase.
+# actuator 180 + range 1: 180 positions, ground contact 45-135 (Figs. 6-6 to 6-10)
+# actuator 180 + range 2: contact 63-117, with dof 2 (7.3); actuator 50: contact 10-40 (Fig. 5-8, 6.4)
+# dof 1: active hip + passive knee; dof 2: active hip + active lift joint (outputs: hips, then lifts)
 defaults:
-  - /schema/body/biped@_here_
+  - /schema/body/legged@_here_
   - _self_
 
 name: biped
+legs: [left, right]
+gait: walk        # walk, jump, or a list of leg groups
 actuator: 180
+range: 1
+dof: 1
 steps: 500

@@ -94,8 +94,9 @@ def test_maximum_is_reachable_by_an_explicit_gait():
 
 
 def test_actuator_models_of_section_5_4():
-    assert ACTUATORS[50] == Actuator(positions=50, contact=(10, 40))
-    assert ACTUATORS[180] == Actuator(positions=180, contact=(45, 135))
+    assert ACTUATORS[(50, 1)] == Actuator(positions=50, contact=(10, 40))
+    assert ACTUATORS[(180, 1)] == Actuator(positions=180, contact=(45, 135))
+    assert ACTUATORS[(180, 2)] == Actuator(positions=180, contact=(63, 117))
     with pytest.raises(ValueError, match="contact"):
         Actuator(positions=10, contact=(5, 20))
 
@@ -103,5 +104,5 @@ def test_actuator_models_of_section_5_4():
 def test_unknown_body_and_actuator_are_named():
     with pytest.raises(KeyError, match="biped"):
         make_body("nosuch")
-    with pytest.raises(ValueError, match="50, 180"):
+    with pytest.raises(ValueError, match="actuator=50 range=1, actuator=180 range=1, actuator=180 range=2"):
         Biped(actuator=70)

@@ -6,9 +6,18 @@ from collections.abc import Callable
 from typing import Any
 
 from torchgrow.bodies.base import Body, Rollout
-from torchgrow.bodies.legged import ACTUATORS, Actuator, Biped, walk_max_fitness
+from torchgrow.bodies.legged import (
+    ACTUATORS,
+    GAITS,
+    Actuator,
+    Biped,
+    LeggedBody,
+    Quadruped,
+    gait_max_fitness,
+    walk_max_fitness,
+)
 
-BODIES: dict[str, Callable[..., Body]] = {"biped": Biped}
+BODIES: dict[str, Callable[..., Body]] = {"biped": Biped, "quadruped": Quadruped, "legged": LeggedBody}
 
 
 def make_body(name: str, **settings: Any) -> Body:
@@ -18,4 +27,17 @@ def make_body(name: str, **settings: Any) -> Body:
     return BODIES[name](**settings)
 
 
-__all__ = ["ACTUATORS", "BODIES", "Actuator", "Biped", "Body", "Rollout", "make_body", "walk_max_fitness"]
+__all__ = [
+    "ACTUATORS",
+    "BODIES",
+    "GAITS",
+    "Actuator",
+    "Biped",
+    "Body",
+    "LeggedBody",
+    "Quadruped",
+    "Rollout",
+    "gait_max_fitness",
+    "make_body",
+    "walk_max_fitness",
+]

@@ -1,40 +1,60 @@
-"""The biped with one active and one passive degree of freedom per leg (thesis 5.4, 6.2).
+"""Legged bodies: legs, actuator model and gait, all data (thesis 5.4, 5.5, 6.2, 6.3, 7.3, C).
 
-Actuator models (5.4):
+A legged body is its legs (names), its actuator model and its gait: groups of
+legs that move in phase, the groups in anti-phase (biped walk {L},{R}; biped jump
+{L,R}; quadruped trot {FL,RR},{FR,RL}; pronk {FL,FR,RL,RR}).  A new leg count or
+gait is a config entry.
 
-* ``50``  (Fig. 5-8): 50 positions from fully forward (0) to fully back (50);
-  the foot is on the ground with the knee locked between positions 10 and 40.
-* ``180`` (Figs. 5-10, 5-11, range 1): 180 positions; ground contact between
-  positions 45 and 135 (0.25 and 0.75 of the stroke).
+Actuators (5.4).  Each leg's hip (the first, active joint) has positions 0 (fully
+forward) to N (fully back) and moves one position a step: back when its output
+fires (output 1, Fig. 5-9), forward otherwise, stopping at the ends.  The foot
+can push on the ground only inside the contact range:
 
-Each step every leg moves one position: back when its output neuron fires
-(output 1, 5.4 Fig. 5-9), forward otherwise, stopping at the ends (0 and N).
-Both legs start fully forward, at position 0.
+* ``actuator: 50`` (Fig. 5-8): N = 50, contact 10-40, one passive knee;
+* ``actuator: 180, range: 1`` (Figs. 5-10, 5-11): N = 180, contact 45-135;
+* ``actuator: 180, range: 2`` (Fig. 5-11, 7.3): N = 180, contact 63-117.
 
-Fitness (5.4: "the robot was only allowed to move when the legs were moving in
-opposite directions"; the distance "clocks up the steps taken as the leg moves
-backwards" on the ground): a step scores 1 when exactly one leg fires and that
-leg's stroke p -> p + 1 lies inside the ground-contact band, lo <= p and
-p + 1 <= hi, while the other leg really moves forward (it is not resting at the
-fully forward stop, position 0: a leg held there is not moving).  At most one
-point a step, so the fitness is the distance in positions over 500 steps.
-Without that last condition one leg parked at the stop lets the other score
-alone, a degenerate one-legged optimum (about 250-270) in which growth stalls.
+``dof: 1`` is one active and one passive DOF per leg (the knee folds on the
+forward swing, so the foot never drags).  ``dof: 2`` adds an active second joint
+per leg (5.4, 7.3) that lifts the foot: its output fires -> foot up for that
+step, else foot down.  Then a power stroke needs the foot down, and a leg
+swinging forward must lift its foot (a foot on the ground on the forward swing
+drags the robot back, breaking the gait).  Actuator outputs are ordered: the
+hips of the legs in order, then (2 DOF) their lift joints.  All legs start fully
+forward (position 0), feet down.
 
-Theoretical maximum: no point can be scored before a leg has walked from 0 to
-the band edge ``lo`` (lo steps) and the two legs have been split into
-anti-phase (one more step); from then on every step can score.  Hence
-max = steps - lo - 1: 454 for the 180-position actuator and 489 for the
-50-position one (the thesis quotes 480 for the latter, 6.4).  ``max_fitness`` is
-reached, for instance, by walking both legs to lo + 1 and then alternating
-them every step: the rule, like the thesis', scores a short shuffle inside the
-band exactly as it scores full strides.  ``max_fitness`` is
-computed by exact dynamic programming over the joint leg positions, which a test
-checks against brute-force enumeration and against this closed form.
+Fitness: distance moved under the gait's phase constraint (5.4: "the robot was
+only allowed to move when the legs were moving in opposite directions"; the
+distance "clocks up the steps taken as the leg moves backwards" on the ground).
+Per step, a leg *strokes* when it fires with its stroke p -> p + 1 inside the
+contact range (lo <= p, p + 1 <= hi) and, with 2 DOF, its foot down.  Each
+stroke counts with the share of the leg's phase relations that hold: every
+other leg of its group must also push back (really moving, foot down) and every
+leg of the other groups must swing forward (really moving -- not resting at the
+fully forward stop -- with its foot up under 2 DOF).  The step's distance is the
+sum of those weighted strokes divided by the legs per group, so a whole group
+pushing in phase while the rest swing forward moves the body one position, and
+a step scores at most 1.  For the biped walk this is exactly: one leg strokes in
+the band while the other really moves forward.  A leg parked at the forward stop
+is not moving: without that, one parked leg lets the other score alone, a
+degenerate one-legged optimum in which growth stalls.  The rule, like the
+thesis', scores a short shuffle inside the band as well as a full stride.
+
+Theoretical maximum (``max_fitness``): exact dynamic programming over the hip
+positions of the gait's groups (legs of a group moving together, the lift joints
+set as each step needs); tests check it against brute-force enumeration over
+all legs and all commands.  Anti-phase gaits reach it with ``steps - lo - 1``
+strokes after walking into the band (biped walk 454 in range 1, 436 in range 2,
+489 on the 50-position actuator); a quadruped trot earns 2/3 more on the step
+that splits its pairs into anti-phase (each leg's partner relation holds while
+all four push): 454 2/3.  Single-group gaits (jump, pronk) must recover after
+every stroke: 272.  Gaits of more than two groups, or of unequal groups, need
+``max_fitness`` given in the config.
 """
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -46,7 +66,7 @@ from torchgrow.bodies.base import Body, Rollout
 
 @dataclass(frozen=True)
 class Actuator:
-    """One leg's active joint: positions 0..``positions`` and the ground-contact band (5.4)."""
+    """A hip joint: positions 0..``positions`` and the ground-contact range (5.4)."""
 
     positions: int
     contact: tuple[int, int]
@@ -57,92 +77,220 @@ class Actuator:
             raise ValueError(f"ground contact {self.contact} must satisfy 0 <= lo < hi <= {self.positions}")
 
 
-ACTUATORS: dict[int, Actuator] = {
-    50: Actuator(positions=50, contact=(10, 40)),
-    180: Actuator(positions=180, contact=(45, 135)),
+ACTUATORS: dict[tuple[int, int], Actuator] = {
+    (50, 1): Actuator(positions=50, contact=(10, 40)),
+    (180, 1): Actuator(positions=180, contact=(45, 135)),
+    (180, 2): Actuator(positions=180, contact=(63, 117)),
+}
+
+LEGS = {2: ("left", "right"), 4: ("FL", "FR", "RL", "RR")}
+GAITS: dict[str, tuple[tuple[str, ...], ...]] = {
+    "walk": (("left",), ("right",)),
+    "jump": (("left", "right"),),
+    "trot": (("FL", "RR"), ("FR", "RL")),
+    "pronk": (("FL", "FR", "RL", "RR"),),
+    "hop": (("leg",),),
 }
 
 
-@lru_cache(maxsize=32)
-def walk_max_fitness(positions: int, lo: int, hi: int, steps: int) -> int:
-    """Exact maximum of the biped walking fitness by dynamic programming (5.4).
+@lru_cache(maxsize=64)
+def gait_max_fitness(positions: int, lo: int, hi: int, steps: int, groups: int | tuple[int, ...]) -> float:
+    """Exact maximum distance of a gait by dynamic programming over its groups' hip positions.
 
-    The state is the pair of leg positions; each step one of four commands
-    (each leg back or forward) moves it and scores as ``Biped.step`` does.
+    ``groups`` is the tuple of group sizes (1 or 2 groups of equal size; an int k
+    means k groups of one leg).  The state is each group's hip
+    position (the legs of a group moving together); each step every group moves
+    back or forward and scores as ``LeggedBody.rollout`` scores it.
     """
+    sizes = (1,) * groups if isinstance(groups, int) else tuple(groups)
+    if len(sizes) not in (1, 2):
+        raise ValueError(f"the exact maximum is computed for gaits of 1 or 2 groups, got {len(sizes)}")
+    n = sum(sizes)
+    relations, per_group = max(n - 1, 1), n / len(sizes)
     pos = np.arange(positions + 1)
-    left, right = np.meshgrid(pos, pos, indexing="ij")
-    neg = np.iinfo(np.int64).min // 2
-    best = np.full((positions + 1, positions + 1), neg, dtype=np.int64)
-    best[0, 0] = 0
+    grids = np.meshgrid(*([pos] * len(sizes)), indexing="ij")
+    neg = -1e18
+    best = np.full(grids[0].shape, neg)
+    best[(0,) * len(sizes)] = 0.0
     moves = []
-    for fl in (True, False):
-        for fr in (True, False):
-            nl = np.clip(left + (1 if fl else -1), 0, positions)
-            nr = np.clip(right + (1 if fr else -1), 0, positions)
-            score = np.zeros_like(left)
-            if fl != fr:
-                back, ahead = (left, right) if fl else (right, left)
-                score = ((back >= lo) & (back + 1 <= hi) & (ahead > 0)).astype(np.int64)
-            moves.append((nl.ravel(), nr.ravel(), score.ravel()))
+    for back in itertools.product((True, False), repeat=len(sizes)):
+        new = [np.clip(g + (1 if b else -1), 0, positions).ravel() for g, b in zip(grids, back, strict=True)]
+        push = [(g < positions) if b else np.zeros_like(g, bool) for g, b in zip(grids, back, strict=True)]
+        swing = [np.zeros_like(g, bool) if b else (g > 0) for g, b in zip(grids, back, strict=True)]
+        score = np.zeros(grids[0].shape)
+        for k, (g, b) in enumerate(zip(grids, back, strict=True)):
+            if not b:
+                continue
+            stroke = (g >= lo) & (g + 1 <= hi)
+            holds = (sizes[k] - 1) * push[k] + sum(sizes[j] * swing[j] for j in range(len(sizes)) if j != k)
+            if n == 1:
+                holds = np.ones_like(g)
+            score = score + sizes[k] * stroke * holds / (relations if n > 1 else 1)
+        moves.append((tuple(new), (score / per_group).ravel()))
     for _ in range(steps):
-        new = np.full_like(best, neg)
+        nxt = np.full_like(best, neg)
         flat = best.ravel()
-        for nl, nr, score in moves:
-            np.maximum.at(new, (nl, nr), flat + score)
-        best = new
-    return int(best.max())
+        for idx, score in moves:
+            np.maximum.at(nxt, idx, flat + score)
+        best = nxt
+    return float(best.max())
 
 
-class Biped(Body):
-    """Two legs, one active + one passive DOF each, walking gait (thesis 5.4, 6.2)."""
+def walk_max_fitness(positions: int, lo: int, hi: int, steps: int) -> int:
+    """Exact maximum of the two-group (walk, trot) gait (5.4); see ``gait_max_fitness``."""
+    return gait_max_fitness(positions, lo, hi, steps, 2)
 
-    name = "biped"
-    n_actuators = 2
-    n_sensors = 0
 
-    def __init__(self, *, actuator: int = 180, steps: int = 500) -> None:
-        if actuator not in ACTUATORS:
-            raise ValueError(f"unknown actuator {actuator!r}; expected one of: {', '.join(map(str, ACTUATORS))}")
+class LeggedBody(Body):
+    """Legs, actuator model and gait as data (thesis 5.4, 5.5, 6.3, 7.3)."""
+
+    name = "legged"
+
+    def __init__(
+        self,
+        *,
+        legs: list[str] | tuple[str, ...] | int = 2,
+        gait: str | list[list[str]] = "walk",
+        actuator: int = 180,
+        range: int = 1,  # noqa: A002 -- the thesis' word (5.4: range 1, range 2)
+        dof: int = 1,
+        steps: int = 500,
+        max_fitness: float | None = None,
+    ) -> None:
+        if isinstance(legs, int):
+            if legs not in LEGS:
+                raise ValueError(f"legs={legs}: name the legs for a body of {legs} legs (known counts: 2, 4)")
+            legs = LEGS[legs]
+        self.legs = tuple(str(leg) for leg in legs)
+        if len(set(self.legs)) != len(self.legs) or not self.legs:
+            raise ValueError(f"legs={list(self.legs)}: expected distinct leg names")
+        if isinstance(gait, str):
+            if gait not in GAITS:
+                raise ValueError(f"unknown gait {gait!r}; expected one of: {', '.join(GAITS)} or a list of leg groups")
+            self.gait_name, groups = gait, GAITS[gait]
+        else:
+            self.gait_name, groups = "custom", tuple(tuple(g) for g in gait)
+        flat = [leg for g in groups for leg in g]
+        if sorted(flat) != sorted(self.legs):
+            raise ValueError(
+                f"gait {self.gait_name!r} groups {[list(g) for g in groups]} must use each of the "
+                f"legs {list(self.legs)} exactly once"
+            )
+        self.groups = groups
+        if (actuator, range) not in ACTUATORS:
+            known = ", ".join(f"actuator={a} range={r}" for a, r in ACTUATORS)
+            raise ValueError(f"unknown actuator model actuator={actuator} range={range}; expected one of: {known}")
+        if dof not in (1, 2):
+            raise ValueError(f"dof={dof}: expected 1 (active hip, passive knee) or 2 (active hip and lift)")
         if steps < 1:
             raise ValueError(f"steps must be >= 1, got {steps}")
-        self.actuator = ACTUATORS[actuator]
-        self.actuator_name = actuator
-        self.steps = steps
+        self.actuator = ACTUATORS[(actuator, range)]
+        self.actuator_name, self.range, self.dof, self.steps = actuator, range, dof, steps
+        self.n_actuators = len(self.legs) * dof
+        self.n_sensors = 0
+        n = len(self.legs)
+        group_of = {leg: k for k, g in enumerate(groups) for leg in g}
+        same = torch.tensor([[group_of[a] == group_of[b] and a != b for b in self.legs] for a in self.legs])
+        self._same = same.float()
+        self._other = torch.tensor([[group_of[a] != group_of[b] for b in self.legs] for a in self.legs]).float()
+        self._relations = max(n - 1, 1)
+        self._per_group = n / len(groups)
+        if max_fitness is not None and max_fitness < 0:
+            raise ValueError(f"max_fitness={max_fitness}: must be >= 0")
+        if max_fitness is None and (len(groups) > 2 or len({len(g) for g in groups}) > 1):
+            raise ValueError(
+                f"gait {self.gait_name!r} has {len(groups)} groups of sizes "
+                f"{[len(g) for g in groups]}: give its max_fitness in the config (the exact maximum "
+                "is computed for 1 or 2 groups of equal size)"
+            )
+        self._max = max_fitness
 
     def rollout(self, fire: torch.Tensor) -> Rollout:
-        """Walk the legs through the commands and score ground strokes in anti-phase (5.4).
-
-        The positions need one clamped add per step (a short loop of two in-place
-        ops over the (P, 2) legs); the scoring is one vectorized pass over time.
-        """
+        """Move the legs through the commands and score strokes under the gait (5.4, 6.3, 7.3)."""
         steps, batch, _ = fire.shape
+        n = len(self.legs)
         lo, hi = self.actuator.contact
-        dtype = torch.float32
-        move = fire.to(dtype).mul_(2).sub_(1)
-        pos = torch.zeros(steps + 1, batch, 2, dtype=dtype, device=fire.device)
         top = self.actuator.positions
+        dtype = torch.float32
+        hips = fire[..., :n]
+        move = hips.to(dtype).mul_(2).sub_(1)
+        pos = torch.zeros(steps + 1, batch, n, dtype=dtype, device=fire.device)
         ps, ms = pos.unbind(0), move.unbind(0)
         for k in range(steps):
             torch.add(ps[k], ms[k], out=ps[k + 1]).clamp_(0, top)
         before = pos[:-1]
-        stroke = fire & (before >= lo) & (before <= hi - 1)
-        forward = ~fire & (before > 0)
-        reward = (stroke & forward.flip(2)).any(dim=2)
-        return Rollout(reward.sum(0).to(dtype), pos[1:])
+        pushes = hips & (before < top)
+        swings = ~hips & (before > 0)
+        if self.dof == 2:
+            up = fire[..., n : 2 * n]
+            pushes = pushes & ~up
+            swings = swings & up
+        stroke = hips & (before >= lo) & (before <= hi - 1)
+        if self.dof == 2:
+            stroke = stroke & ~up
+        if n == 1:
+            reward = stroke[..., 0].to(dtype)
+        else:
+            dev = fire.device
+            holds = pushes.to(dtype) @ self._same.to(dev).T + swings.to(dtype) @ self._other.to(dev).T
+            reward = (stroke.to(dtype) * holds).sum(-1) / (self._relations * self._per_group)
+        return Rollout(reward.sum(0), pos[1:])
 
     @property
     def max_fitness(self) -> float:
-        """Theoretical maximum (steps - lo - 1), computed exactly by dynamic programming."""
+        """The theoretical maximum distance (exact, by dynamic programming over the groups)."""
+        if self._max is not None:
+            return float(self._max)
         lo, hi = self.actuator.contact
-        return float(walk_max_fitness(self.actuator.positions, lo, hi, self.steps))
+        sizes = tuple(len(g) for g in self.groups)
+        return gait_max_fitness(self.actuator.positions, lo, hi, self.steps, sizes)
 
     def describe(self) -> dict:
-        """Body description including the actuator model."""
+        """Body description: legs, gait, actuator model."""
         lo, hi = self.actuator.contact
-        return {
+        out = {
             **super().describe(),
+            "legs": list(self.legs),
+            "gait": self.gait_name,
+            "groups": [list(g) for g in self.groups],
             "actuator": self.actuator_name,
+            "range": self.range,
+            "dof": self.dof,
             "positions": self.actuator.positions,
             "contact": [lo, hi],
         }
+        if self._max is not None:
+            out["max_fitness"] = self._max
+        return out
+
+    def settings(self) -> dict:
+        """The keyword arguments that rebuild this body (``make_body(name, **settings)``)."""
+        out = {
+            "legs": list(self.legs),
+            "gait": self.gait_name if self.gait_name != "custom" else [list(g) for g in self.groups],
+            "actuator": self.actuator_name,
+            "range": self.range,
+            "dof": self.dof,
+            "steps": self.steps,
+        }
+        if self._max is not None:
+            out["max_fitness"] = self._max
+        return out
+
+
+class Biped(LeggedBody):
+    """Two legs, walking gait unless told otherwise (thesis 5.4, 6.2)."""
+
+    name = "biped"
+
+    def __init__(self, *, legs: list[str] | int = 2, gait: str | list[list[str]] = "walk", **kw) -> None:
+        super().__init__(legs=legs, gait=gait, **kw)
+
+
+class Quadruped(LeggedBody):
+    """Four legs FL, FR, RL, RR, trot unless told otherwise (thesis 6.3, 7.3, C)."""
+
+    name = "quadruped"
+
+    def __init__(self, *, legs: list[str] | int = 4, gait: str | list[list[str]] = "trot", **kw) -> None:
+        super().__init__(legs=legs, gait=gait, **kw)

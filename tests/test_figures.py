@@ -1,0 +1,74 @@
+"""Figures drawn like the thesis': leg traces, fitness against modules, the connection graph, sweeps."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import pytest
+import torch
+from matplotlib.patches import Circle, FancyArrowPatch
+
+from tests.golden.thesis_network import thesis_network
+from torchgrow.bodies import Biped
+from torchgrow.figures import (
+    body_legs_figure,
+    fitness_per_module_figure,
+    network_graph_figure,
+    save_figure,
+    sweep_figure,
+)
+from torchgrow.inspection import module_colour
+
+
+@pytest.fixture(autouse=True)
+def _close_figures():
+    yield
+    plt.close("all")
+
+
+def test_leg_trace_of_a_body_shades_its_ground_contact_band_and_labels_the_legs(tmp_path):
+    positions = torch.stack([torch.arange(500) % 180, 180 - torch.arange(500) % 180], dim=1)
+    fig = body_legs_figure(Biped(actuator=180), positions, title="2 modules")
+    ax = fig.axes[0]
+    band = [p for p in ax.patches if p.get_label() == "ground contact"]
+    assert len(band) == 1 and ax.get_ylim() == (-2, 182)
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["ground contact", "left leg", "right leg"]
+    path = save_figure(fig, tmp_path / "legs.png")
+    assert path.stat().st_size > 5000
+
+
+def test_fitness_per_module_marks_discarded_modules_and_the_maximum():
+    fig = fitness_per_module_figure([2, 2, 3], [261, 350, 340], max_fitness=454, kept=[True, True, False])
+    ax = fig.axes[0]
+    assert [t.get_text() for t in ax.get_xticklabels()] == ["2", "2:2", "2:2:3"]
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert labels == ["best fitness", "discarded module", "maximum 454"]
+    hollow = ax.lines[1]
+    assert list(hollow.get_xdata()) == [3] and hollow.get_markerfacecolor() == "white"
+    plain = fitness_per_module_figure([2], [10.0])
+    assert [t.get_text() for t in plain.axes[0].get_legend().get_texts()] == ["best fitness"]
+
+
+def test_graph_draws_every_neuron_and_every_connection_coloured_by_module():
+    net = thesis_network()
+    fig = network_graph_figure(net)
+    ax = fig.axes[0]
+    circles = [p for p in ax.patches if isinstance(p, Circle)]
+    arrows = [p for p in ax.patches if isinstance(p, FancyArrowPatch)]
+    assert len(circles) == net.n_neurons and len(arrows) == net.n_connections()
+    assert {t.get_text() for t in ax.texts} >= {str(i) for i in range(7)} | {"left leg", "right leg"}
+    legend = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert legend[:3] == ["module 1 (2)", "module 2 (2)", "module 3 (3)"]
+    from matplotlib.colors import to_hex
+
+    assert to_hex(circles[4].get_facecolor()) == module_colour(3)
+    thesis = network_graph_figure(net, first_id=1)
+    assert "7" in {t.get_text() for t in thesis.axes[0].texts} and "neuron ids from 1" in thesis.axes[0].get_title()
+
+
+def test_sweep_figure_uses_a_numeric_axis_for_numbers_and_ticks_for_the_rest():
+    numeric = sweep_figure(["3", "1", "2"], [30.0, 10.0, 20.0], [6, 2, 4], max_fitness=454, xlabel="seed")
+    top, bottom = numeric.axes
+    assert list(top.lines[0].get_xdata()) == [1.0, 2.0, 3.0] and list(top.lines[0].get_ydata()) == [10, 20, 30]
+    assert bottom.get_xlabel() == "seed" and top.get_ylabel() == "best fitness"
+    plans = sweep_figure(["[2]", "[2,2]"], [39.0, 48.0], [2, 4], xlabel="growth.module_sizes")
+    assert [t.get_text() for t in plans.axes[1].get_xticklabels()] == ["[2]", "[2,2]"]
