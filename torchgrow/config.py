@@ -247,7 +247,6 @@ def validate(cfg: DictConfig | dict) -> Settings:
     }
     keys = set(cfg.keys())
     _unknown("config", {k: None for k in keys}, top)
-    body = _body(_container(cfg, "body"))
     model, ranges = _neuron(_container(cfg, "neuron"))
     pl = _container(cfg, "placement")
     _unknown("placement", pl, {"name"})
@@ -256,7 +255,6 @@ def validate(cfg: DictConfig | dict) -> Settings:
             f"placement.name={pl.get('name')!r}: unknown placement; expected one of: {', '.join(PLACEMENTS)}"
         )
     es = _es(_container(cfg, "es"))
-    growth = _growth(_container(cfg, "growth"))
     seed = _int("seed", cfg.get("seed", 0), low=0)
     device = cfg.get("device", "cpu")
     if not isinstance(device, str) or not (device == "cpu" or device.startswith("cuda")):

@@ -198,8 +198,8 @@ def sweep_figure(
     top.plot(x, [fitness[i] for i in order], "o-", color="tab:blue")
     if max_fitness is not None:
         top.axhline(max_fitness, color="grey", ls="--", lw=1, label=f"maximum {max_fitness:g}")
-        top.legend(fontsize=8, loc="best")
-    top.set_ylim(bottom=0)
+        top.legend(fontsize=8, loc="lower right")
+    top.set_ylim(0, 1.08 * max_fitness if max_fitness is not None else None)
     top.set_ylabel("best fitness")
     bottom.plot(x, [neurons[i] for i in order], "s-", color="tab:orange")
     bottom.set_ylabel("neurons")
