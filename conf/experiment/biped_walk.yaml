@@ -1,0 +1,10 @@
+# @package _global_
+# Thesis 6.2, Figs. 6-6 to 6-10: biped, 180 positions, range 1, SADM neurons,
+# connections evolved by the ES, modules 2:2:3 (thesis: 261, 350, 440).
+defaults:
+  - override /body: biped
+  - override /neuron: sadm
+  - override /placement: free
+
+body: {actuator: 180, range: 1, dof: 1}
+growth: {module_sizes: [2, 2, 3]}

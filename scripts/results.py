@@ -1,0 +1,126 @@
+"""Build ``docs/results.md`` from reproduction runs (``scripts/reproduce.py``), never by hand.
+
+``python scripts/results.py RUNS_DIR [--doc docs/results.md] [--img docs/img/results]``
+
+For each experiment directory in RUNS_DIR (``<experiment>/seed<S>/summary.json``)
+it tabulates, per stage, the median and range over seeds of the best fitness,
+its share of the maximum, neurons, modules, generations, evaluations and wall
+time, beside the thesis' own figures, and copies the leg trace and
+fitness-per-module figures of the median run next to the page.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import statistics
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+THESIS = {
+    "biped_walk": ("6.2, Fig. 6-10", "261, 350, 440 after 2, 2:2, 2:2:3; 7 neurons, < 100 generations"),
+    "biped_walk_full": ("6.2, Figs. 6-6, 6-7", "fully connected growth slows or stops; fitness fell with modules"),
+    "biped_walk_front": ("6.4, Fig. 6-16", "240, 450, 480 (the maximum) after 2, 2:2, 2:2:2; 6 neurons"),
+    "placement_rear_then_front": ("6.4, Figs. 6-17, 6-18", "rear 2:2:4, then front 2:5: 450 of 480; 15 neurons"),
+    "biped_2dof": ("7.3, C.3", "2:2:3, then 2:1:1 (2:2:3:2:1 shown); 11 neurons"),
+    "quadruped_trot": ("6.3, Fig. 6-13, C.1", "5:3:2:4:4:5, 23 neurons, maximum after 104 generations"),
+    "quadruped_trot_2dof": ("7.3, C.4", "+ 4:3:2:1:2: 35 neurons in 11 modules"),
+    "biped_jump": ("C.2", "2:2:2, 6 neurons"),
+    "quadruped_pronk": ("C.2", "4:1:1:1, 7 neurons"),
+}
+
+
+def _span(values: list[float], fmt: str = "{:.0f}") -> str:
+    med = statistics.median(values)
+    return f"{fmt.format(med)} ({fmt.format(min(values))}-{fmt.format(max(values))})"
+
+
+def _runs(exp_dir: Path) -> list[dict]:
+    runs = []
+    for path in sorted(exp_dir.glob("*/summary.json")):
+        data = json.loads(path.read_text())
+        data["_dir"] = path.parent
+        runs.append(data)
+    return runs
+
+
+def experiment_section(name: str, runs: list[dict], img_dir: Path, doc_dir: Path) -> list[str]:
+    """Markdown lines for one experiment: a row per stage and the median run's figures."""
+    where, claim = THESIS.get(name, ("", ""))
+    seeds = [r["seed"] for r in runs]
+    lines = [f"### `{name}` (thesis {where})", "", f"Thesis: {claim}.", "",
+             f"Ours, seeds {', '.join(map(str, seeds))}: median (range).", "",
+             "| stage | best fitness | max | % of max | modules (median run) | generations | evaluations |",
+             "|---|---|---|---|---|---|---|"]
+    n_stages = len(runs[0]["stages"])
+    for k in range(n_stages):
+        st = [r["stages"][k] for r in runs]
+        best = [s["best_fitness"] for s in st]
+        mx = st[0]["max_fitness"]
+        pct = [100 * b / mx if mx else 100.0 for b in best]
+        order = sorted(range(len(runs)), key=lambda i: best[i])
+        med = st[order[len(order) // 2]]
+        lines.append(f"| {st[0]['name']} | {_span(best)} | {mx:.1f} | {_span(pct, '{:.1f}')} | "
+                     f"{':'.join(map(str, med['module_sizes']))} | {_span([s['generations'] for s in st])} | "
+                     f"{_span([s['evaluations'] for s in st])} |")
+    neurons = [r["neurons"] for r in runs]
+    wall = [r["wall_s"] for r in runs]
+    final = [r["best_fitness"] for r in runs]
+    lines += ["", f"Whole network: {_span(neurons)} neurons; final best {_span(final, '{:.1f}')} of "
+                  f"{runs[0]['max_fitness']:.1f}; wall_s {_span(wall, '{:.1f}')} per run.", ""]
+    order = sorted(range(len(runs)), key=lambda i: final[i])
+    median_run = runs[order[len(order) // 2]]
+    img_dir.mkdir(parents=True, exist_ok=True)
+    for fig in ("legs.png", "fitness.png"):
+        src = median_run["_dir"] / fig
+        if src.exists():
+            dst = img_dir / f"{name}_{fig}"
+            shutil.copyfile(src, dst)
+            lines.append(f"![{name} {fig[:-4]} (seed {median_run['seed']})]({dst.relative_to(doc_dir).as_posix()})")
+    lines.append("")
+    return lines
+
+
+def bench_section(data: dict) -> list[str]:
+    """Markdown lines for the engine benchmark (``scripts/bench.py --json > RUNS_DIR/bench.json``)."""
+    lines = ["## Engine speed (generated from `bench.json`)", "",
+             f"`python scripts/bench.py --json`: one generation, {data['candidates']} candidates x {data['steps']} "
+             f"steps, biped 180, SADM, {data['threads']} threads, torch {data['torch']}, against a pure-Python "
+             "per-candidate evaluation of the same genomes (timed on a subset and scaled; fitness agreement shown).",
+             "", "| neurons | engine ms / generation | pure Python ms / generation | ratio | Python agrees |",
+             "|---|---|---|---|---|"]
+    for size, ms in data["ms_per_generation"].items():
+        lines.append(f"| {size} | {ms:.1f} | {data['python_ms_per_generation'][size]:.0f} | "
+                     f"{data['ratio_vs_python'][size]:.0f} | {data['python_agrees'][size]} |")
+    return [*lines, ""]
+
+
+def main() -> None:
+    """Read every experiment under RUNS_DIR and write the results page."""
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("runs", type=Path)
+    ap.add_argument("--doc", type=Path, default=ROOT / "docs" / "results.md")
+    ap.add_argument("--img", type=Path, default=ROOT / "docs" / "img" / "results")
+    ap.add_argument("--preamble", type=Path, default=ROOT / "docs" / "results_preamble.md",
+                    help="hand-written text placed before the generated tables")
+    args = ap.parse_args()
+    exps = [d for d in sorted(args.runs.iterdir()) if d.is_dir() and _runs(d)]
+    if not exps:
+        raise SystemExit(f"error: no runs with summary.json under {args.runs}")
+    lines = [args.preamble.read_text().rstrip(), ""] if args.preamble.exists() else []
+    lines += ["## Reproductions (generated by `scripts/results.py`)", "",
+              "Every row: `python scripts/reproduce.py` (seeds 0-4, each experiment's config in "
+              "`conf/experiment/`), then `python scripts/results.py runs/reproduce`.", ""]
+    for d in exps:
+        lines += experiment_section(d.name, _runs(d), args.img, args.doc.parent)
+    bench = args.runs / "bench.json"
+    if bench.exists():
+        lines += bench_section(json.loads(bench.read_text()))
+    args.doc.write_text("\n".join(lines) + "\n")
+    print(f"wrote {args.doc} ({len(exps)} experiments)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,110 @@
+"""Deconstraint curricula (thesis 5.5, 7.3): stages carry the frozen network to a harder body."""
+
+from __future__ import annotations
+
+import io
+import json
+from pathlib import Path
+
+import pytest
+import torch
+from hydra import compose, initialize_config_dir
+from omegaconf import OmegaConf
+
+import torchgrow.config  # noqa: F401 -- registers the config schemas
+from tests.conftest import tiny_config
+from torchgrow.checkpoint import _state_from_dict, _state_to_dict
+from torchgrow.config import ConfigError, validate
+from torchgrow.growth import grow_network
+from torchgrow.io import network_to_dict
+
+CONF = Path(__file__).resolve().parents[1] / "conf"
+TWO_STAGES = [
+    {"name": "walk_1dof", "body": {"range": 1, "dof": 1}, "growth": {"module_sizes": [2, 2]}},
+    {"name": "walk_2dof", "body": {"range": 2, "dof": 2}, "growth": {"module_sizes": [2, 1]}},
+]
+
+
+def _settings(stages=TWO_STAGES, **over):
+    cfg = tiny_config(**{"growth.patience": 5, **over})
+    cfg["stages"] = stages
+    return validate(OmegaConf.create(cfg))
+
+
+def _snap(module):
+    return {k: v.clone() for k, v in module.state_dict().items()}
+
+
+def test_two_stage_curriculum_carries_the_frozen_network_and_wires_the_new_actuators():
+    settings = _settings()
+    stage_one: list = []
+
+    def on_module(record, network):
+        if record.stage == 0:
+            stage_one[:] = [_snap(m) for m in network.growth_modules]
+
+    result = grow_network(settings, on_module=on_module)
+    net = result.network
+    assert [s.name for s in result.stages] == ["walk_1dof", "walk_2dof"]
+    assert [m.stage for m in result.modules] == [0, 0, 1, 1]
+    assert result.stages[0].max_fitness == 454 and result.stages[1].max_fitness == 436
+    assert result.max_fitness == 436 and result.best_fitness == result.stages[1].best_fitness
+    assert result.stages[0].module_sizes == [m.size for m in result.modules[:2] if m.kept]
+    first_stage_neurons = sum(result.stages[0].module_sizes)
+    # the hips stay on module 1; the lift joints are driven by stage 2's first module
+    assert net.outputs == [0, 1, first_stage_neurons, first_stage_neurons + 1]
+    # the frozen 1-DOF modules are bit-identical to what the first stage finished with
+    assert len(stage_one) == len(result.stages[0].module_sizes)
+    for before, module in zip(stage_one, net.growth_modules, strict=False):
+        for key, tensor in before.items():
+            assert torch.equal(tensor, module.state_dict()[key]), key
+    assert result.generations == sum(s.generations for s in result.stages)
+
+
+def test_resuming_inside_the_second_stage_gives_the_same_network():
+    settings = _settings(**{"growth.generations": 3})
+    saved = []
+
+    def on_checkpoint(state, generator):
+        if state.stage == 1 and state.current is not None and not saved:
+            buf = io.BytesIO()
+            torch.save({"state": _state_to_dict(state), "rng": generator.get_state()}, buf)
+            saved.append(buf.getvalue())
+
+    full = grow_network(settings, on_checkpoint=on_checkpoint, checkpoint_every=1)
+    assert saved, "no checkpoint was taken inside stage 2"
+    data = torch.load(io.BytesIO(saved[0]), weights_only=True)
+    resumed = grow_network(settings, resume=(_state_from_dict(data["state"], "cpu"), data["rng"]))
+    assert json.dumps(network_to_dict(resumed.network)) == json.dumps(network_to_dict(full.network))
+    untimed = [{k: v for k, v in vars(s).items() if k != "wall_s"} for s in full.stages]
+    assert [{k: v for k, v in vars(s).items() if k != "wall_s"} for s in resumed.stages] == untimed
+
+
+def test_a_stage_first_module_needs_a_neuron_per_new_actuator():
+    stages = [TWO_STAGES[0], {**TWO_STAGES[1], "growth": {"module_sizes": [1]}}]
+    with pytest.raises(ValueError, match="2 new actuators"):
+        grow_network(_settings(stages))
+
+
+def test_stages_cannot_remove_actuators_and_are_validated():
+    with pytest.raises(ConfigError, match="deconstraint only adds actuators"):
+        _settings([TWO_STAGES[1], TWO_STAGES[0]])
+    with pytest.raises(ConfigError, match=r"stages\[0\] \(x\): body 'biped': unknown gait"):
+        _settings([{"name": "x", "body": {"gait": "gallop"}}])
+    with pytest.raises(ConfigError, match=r"unknown key stages\[0\].bodies"):
+        _settings([{"bodies": {}}])
+
+
+EXPERIMENTS = sorted(p.stem for p in (CONF / "experiment").glob("*.yaml"))
+
+
+@pytest.mark.parametrize("name", EXPERIMENTS)
+def test_every_experiment_config_composes_and_grows_on_a_tiny_budget(name):
+    """Smoke test of each experiment (the full reproductions are run by scripts/reproduce.py)."""
+    with initialize_config_dir(config_dir=str(CONF), version_base=None):
+        cfg = compose(config_name="config", overrides=[f"+experiment={name}", "growth.generations=0", "es.mu=2",
+                                                        "es.lam=4", "quiet=true"])
+    settings = validate(cfg)
+    result = grow_network(settings)
+    assert len(result.stages) == len(settings.stages) >= 1
+    assert result.network.outputs and len(result.network.outputs) == settings.stages[-1].body.n_actuators
