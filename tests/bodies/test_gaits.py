@@ -96,3 +96,20 @@ def test_maxima_of_the_thesis_bodies():
     jump = make_body("biped", gait="jump").max_fitness
     pronk = make_body("quadruped", gait="pronk").max_fitness
     assert jump == pronk == 500 - 45 - 1 - (500 - 135 - 1) // 2  # 90 strokes to 135, then push/recover pairs
+
+
+def test_each_lift_joint_earns_its_own_credit():
+    """A foot on the ground during a forward swing drags the body back, so each lift is rewarded alone."""
+    body = _tiny(make_body("biped", dof=2), positions=10, contact=(2, 8), steps=9)
+    hips = [(1, 1)] * 3 + [(1, 0), (0, 1)] * 3  # both to 3, then alternate: every step one leg strokes
+
+    def score(lifts):
+        seq = [h + (ll if k >= 3 else (0, 0)) for k, (h, ll) in enumerate(zip(hips, lifts, strict=True))]
+        return float(body.rollout(torch.tensor(seq, dtype=torch.bool).unsqueeze(1)).fitness[0])
+
+    lifts_right = [(0, 1) if h == (1, 0) else (1, 0) for h in hips]  # lift the swinging leg: correct
+    both_down = [(0, 0)] * 9
+    only_left = [(0, 0) if h == (1, 0) else (1, 0) for h in hips]  # left lifts on its swings, right never
+    assert score(lifts_right) == 6.0
+    assert score(both_down) == 0.0  # every stroke cancelled by the other foot dragging
+    assert 0.0 < score(only_left) < 6.0  # one lift right: part of the distance

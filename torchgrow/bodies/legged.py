@@ -17,11 +17,12 @@ can push on the ground only inside the contact range:
 ``dof: 1`` is one active and one passive DOF per leg (the knee folds on the
 forward swing, so the foot never drags).  ``dof: 2`` adds an active second joint
 per leg (5.4, 7.3) that lifts the foot: its output fires -> foot up for that
-step, else foot down.  Then a power stroke needs the foot down, and a leg
-swinging forward must lift its foot (a foot on the ground on the forward swing
-drags the robot back, breaking the gait).  Actuator outputs are ordered: the
-hips of the legs in order, then (2 DOF) their lift joints.  All legs start fully
-forward (position 0), feet down.
+step, else foot down (7.3: "a +1 pulse to lift the joint off the ground and a
+zero pulse to rest the joint on the ground").  Then a power stroke needs the
+foot down, and a leg that swings forward with its foot on the ground inside the
+contact range drags the body back one position (the knee no longer folds).
+Actuator outputs are ordered: the hips of the legs in order, then (2 DOF)
+their lift joints.  All legs start fully forward (position 0), feet down.
 
 Fitness: distance moved under the gait's phase constraint (5.4: "the robot was
 only allowed to move when the legs were moving in opposite directions"; the
@@ -30,12 +31,14 @@ Per step, a leg *strokes* when it fires with its stroke p -> p + 1 inside the
 contact range (lo <= p, p + 1 <= hi) and, with 2 DOF, its foot down.  Each
 stroke counts with the share of the leg's phase relations that hold: every
 other leg of its group must also push back (really moving, foot down) and every
-leg of the other groups must swing forward (really moving -- not resting at the
-fully forward stop -- with its foot up under 2 DOF).  The step's distance is the
-sum of those weighted strokes divided by the legs per group, so a whole group
-pushing in phase while the rest swing forward moves the body one position, and
-a step scores at most 1.  For the biped walk this is exactly: one leg strokes in
-the band while the other really moves forward.  A leg parked at the forward stop
+leg of the other groups must swing forward (really moving: not resting at the
+fully forward stop).  With 2 DOF every dragging foot (above) subtracts one.  The
+step's distance is that sum divided by the legs per group, so a whole group
+pushing in phase while the rest swing forward with their feet up moves the body
+one position, and a step scores at most 1.  Each lift joint thus earns its own
+credit: a foot down for its leg's strokes, up on its leg's swings.  For the
+1-DOF biped walk this is exactly: one leg strokes in the band while the other
+really moves forward.  A leg parked at the forward stop
 is not moving: without that, one parked leg lets the other score alone, a
 degenerate one-legged optimum in which growth stalls.  The rule, like the
 thesis', scores a short shuffle inside the band as well as a full stride.
@@ -221,20 +224,21 @@ class LeggedBody(Body):
         before = pos[:-1]
         pushes = hips & (before < top)
         swings = ~hips & (before > 0)
-        if self.dof == 2:
-            up = fire[..., n : 2 * n]
-            pushes = pushes & ~up
-            swings = swings & up
         stroke = hips & (before >= lo) & (before <= hi - 1)
+        drag = None
         if self.dof == 2:
-            stroke = stroke & ~up
+            down = ~fire[..., n : 2 * n]
+            pushes, stroke = pushes & down, stroke & down
+            drag = ~hips & down & (before >= lo + 1) & (before <= hi)  # foot on the ground, swung forward
         if n == 1:
             reward = stroke[..., 0].to(dtype)
         else:
             dev = fire.device
             holds = pushes.to(dtype) @ self._same.to(dev).T + swings.to(dtype) @ self._other.to(dev).T
-            reward = (stroke.to(dtype) * holds).sum(-1) / (self._relations * self._per_group)
-        return Rollout(reward.sum(0), pos[1:])
+            reward = (stroke.to(dtype) * holds).sum(-1) / self._relations
+        if drag is not None:
+            reward = reward - drag.to(dtype).sum(-1)
+        return Rollout(reward.sum(0) / (self._per_group if n > 1 else 1), pos[1:])
 
     @property
     def max_fitness(self) -> float:
