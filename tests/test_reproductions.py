@@ -1,0 +1,42 @@
+"""Full reproductions of the thesis' experiments (slow: run with ``pytest -m slow``).
+
+Each experiment config grows over seeds 0..4; the median final-stage best
+fitness must reach 95% of the body's maximum and at least the thesis' own
+figure where it gives one (scaled to our maximum where the thesis' maximum
+differed).  ``scripts/reproduce.py`` + ``scripts/results.py`` produce the same
+runs and the results page.
+"""
+
+from __future__ import annotations
+
+import statistics
+from pathlib import Path
+
+import pytest
+from hydra import compose, initialize_config_dir
+
+import torchgrow.config  # noqa: F401 -- registers the config schemas
+from torchgrow.config import validate
+from torchgrow.growth import grow_network
+
+CONF = Path(__file__).resolve().parents[1] / "conf"
+EXPERIMENTS = sorted(p.stem for p in (CONF / "experiment").glob("*.yaml"))
+THESIS_FIGURE = {"biped_walk": 440.0, "placement_rear_then_front": 450.0 / 480.0}  # absolute, or share of max
+
+
+def _grow(name: str, seed: int):
+    with initialize_config_dir(config_dir=str(CONF), version_base=None):
+        cfg = compose(config_name="config", overrides=[f"+experiment={name}", f"seed={seed}", "quiet=true"])
+    return grow_network(validate(cfg))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", EXPERIMENTS)
+def test_experiment_reaches_95_percent_of_its_maximum(name):
+    results = [_grow(name, seed) for seed in range(5)]
+    best = statistics.median(r.best_fitness for r in results)
+    top = results[0].max_fitness
+    assert best >= 0.95 * top, f"{name}: median {best} of max {top}"
+    figure = THESIS_FIGURE.get(name)
+    if figure is not None:
+        assert best >= (figure if figure > 1 else figure * top), f"{name}: median {best} below the thesis' {figure}"
