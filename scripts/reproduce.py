@@ -34,8 +34,16 @@ def main() -> None:
             print(f"{name}: {out} exists, skipped", flush=True)
             continue
         seeds = ",".join(map(str, args.seeds))
-        cmd = [sys.executable, str(ROOT / "scripts" / "grow.py"), "-m", f"+experiment={name}", f"seed={seeds}",
-               "quiet=true", f"hydra.sweep.dir={out}", "hydra.sweep.subdir=seed${seed}"]
+        cmd = [
+            sys.executable,
+            str(ROOT / "scripts" / "grow.py"),
+            "-m",
+            f"+experiment={name}",
+            f"seed={seeds}",
+            "quiet=true",
+            f"hydra.sweep.dir={out}",
+            "hydra.sweep.subdir=seed${seed}",
+        ]
         print(f"{name}: {' '.join(cmd[2:])}", flush=True)
         proc = subprocess.run(cmd, cwd=ROOT)
         if proc.returncode != 0:

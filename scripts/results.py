@@ -50,10 +50,16 @@ def experiment_section(name: str, runs: list[dict], img_dir: Path, doc_dir: Path
     """Markdown lines for one experiment: a row per stage and the median run's figures."""
     where, claim = THESIS.get(name, ("", ""))
     seeds = [r["seed"] for r in runs]
-    lines = [f"### `{name}` (thesis {where})", "", f"Thesis: {claim}.", "",
-             f"Ours, seeds {', '.join(map(str, seeds))}: median (range).", "",
-             "| stage | best fitness | max | % of max | modules (median run) | generations | evaluations |",
-             "|---|---|---|---|---|---|---|"]
+    lines = [
+        f"### `{name}` (thesis {where})",
+        "",
+        f"Thesis: {claim}.",
+        "",
+        f"Ours, seeds {', '.join(map(str, seeds))}: median (range).",
+        "",
+        "| stage | best fitness | max | % of max | modules (median run) | generations | evaluations |",
+        "|---|---|---|---|---|---|---|",
+    ]
     n_stages = len(runs[0]["stages"])
     for k in range(n_stages):
         st = [r["stages"][k] for r in runs]
@@ -62,14 +68,20 @@ def experiment_section(name: str, runs: list[dict], img_dir: Path, doc_dir: Path
         pct = [100 * b / mx if mx else 100.0 for b in best]
         order = sorted(range(len(runs)), key=lambda i: best[i])
         med = st[order[len(order) // 2]]
-        lines.append(f"| {st[0]['name']} | {_span(best)} | {mx:.1f} | {_span(pct, '{:.1f}')} | "
-                     f"{':'.join(map(str, med['module_sizes']))} | {_span([s['generations'] for s in st])} | "
-                     f"{_span([s['evaluations'] for s in st])} |")
+        lines.append(
+            f"| {st[0]['name']} | {_span(best)} | {mx:.1f} | {_span(pct, '{:.1f}')} | "
+            f"{':'.join(map(str, med['module_sizes']))} | {_span([s['generations'] for s in st])} | "
+            f"{_span([s['evaluations'] for s in st])} |"
+        )
     neurons = [r["neurons"] for r in runs]
     wall = [r["wall_s"] for r in runs]
     final = [r["best_fitness"] for r in runs]
-    lines += ["", f"Whole network: {_span(neurons)} neurons; final best {_span(final, '{:.1f}')} of "
-                  f"{runs[0]['max_fitness']:.1f}; wall_s {_span(wall, '{:.1f}')} per run.", ""]
+    lines += [
+        "",
+        f"Whole network: {_span(neurons)} neurons; final best {_span(final, '{:.1f}')} of "
+        f"{runs[0]['max_fitness']:.1f}; wall_s {_span(wall, '{:.1f}')} per run.",
+        "",
+    ]
     order = sorted(range(len(runs)), key=lambda i: final[i])
     median_run = runs[order[len(order) // 2]]
     img_dir.mkdir(parents=True, exist_ok=True)
@@ -85,15 +97,21 @@ def experiment_section(name: str, runs: list[dict], img_dir: Path, doc_dir: Path
 
 def bench_section(data: dict) -> list[str]:
     """Markdown lines for the engine benchmark (``scripts/bench.py --json > RUNS_DIR/bench.json``)."""
-    lines = ["## Engine speed (generated from `bench.json`)", "",
-             f"`python scripts/bench.py --json`: one generation, {data['candidates']} candidates x {data['steps']} "
-             f"steps, biped 180, SADM, {data['threads']} threads, torch {data['torch']}, against a pure-Python "
-             "per-candidate evaluation of the same genomes (timed on a subset and scaled; fitness agreement shown).",
-             "", "| neurons | engine ms / generation | pure Python ms / generation | ratio | Python agrees |",
-             "|---|---|---|---|---|"]
+    lines = [
+        "## Engine speed (generated from `bench.json`)",
+        "",
+        f"`python scripts/bench.py --json`: one generation, {data['candidates']} candidates x {data['steps']} "
+        f"steps, biped 180, SADM, {data['threads']} threads, torch {data['torch']}, against a pure-Python "
+        "per-candidate evaluation of the same genomes (timed on a subset and scaled; fitness agreement shown).",
+        "",
+        "| neurons | engine ms / generation | pure Python ms / generation | ratio | Python agrees |",
+        "|---|---|---|---|---|",
+    ]
     for size, ms in data["ms_per_generation"].items():
-        lines.append(f"| {size} | {ms:.1f} | {data['python_ms_per_generation'][size]:.0f} | "
-                     f"{data['ratio_vs_python'][size]:.0f} | {data['python_agrees'][size]} |")
+        lines.append(
+            f"| {size} | {ms:.1f} | {data['python_ms_per_generation'][size]:.0f} | "
+            f"{data['ratio_vs_python'][size]:.0f} | {data['python_agrees'][size]} |"
+        )
     return [*lines, ""]
 
 
@@ -103,16 +121,24 @@ def main() -> None:
     ap.add_argument("runs", type=Path)
     ap.add_argument("--doc", type=Path, default=ROOT / "docs" / "results.md")
     ap.add_argument("--img", type=Path, default=ROOT / "docs" / "img" / "results")
-    ap.add_argument("--preamble", type=Path, default=ROOT / "docs" / "results_preamble.md",
-                    help="hand-written text placed before the generated tables")
+    ap.add_argument(
+        "--preamble",
+        type=Path,
+        default=ROOT / "docs" / "results_preamble.md",
+        help="hand-written text placed before the generated tables",
+    )
     args = ap.parse_args()
     exps = [d for d in sorted(args.runs.iterdir()) if d.is_dir() and _runs(d)]
     if not exps:
         raise SystemExit(f"error: no runs with summary.json under {args.runs}")
     lines = [args.preamble.read_text().rstrip(), ""] if args.preamble.exists() else []
-    lines += ["## Reproductions (generated by `scripts/results.py`)", "",
-              "Every row: `python scripts/reproduce.py` (seeds 0-4, each experiment's config in "
-              "`conf/experiment/`), then `python scripts/results.py runs/reproduce`.", ""]
+    lines += [
+        "## Reproductions (generated by `scripts/results.py`)",
+        "",
+        "Every row: `python scripts/reproduce.py` (seeds 0-4, each experiment's config in "
+        "`conf/experiment/`), then `python scripts/results.py runs/reproduce`.",
+        "",
+    ]
     for d in exps:
         lines += experiment_section(d.name, _runs(d), args.img, args.doc.parent)
     bench = args.runs / "bench.json"

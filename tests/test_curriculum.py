@@ -102,8 +102,10 @@ EXPERIMENTS = sorted(p.stem for p in (CONF / "experiment").glob("*.yaml"))
 def test_every_experiment_config_composes_and_grows_on_a_tiny_budget(name):
     """Smoke test of each experiment (the full reproductions are run by scripts/reproduce.py)."""
     with initialize_config_dir(config_dir=str(CONF), version_base=None):
-        cfg = compose(config_name="config", overrides=[f"+experiment={name}", "growth.generations=0", "es.mu=2",
-                                                        "es.lam=4", "quiet=true"])
+        cfg = compose(
+            config_name="config",
+            overrides=[f"+experiment={name}", "growth.generations=0", "es.mu=2", "es.lam=4", "quiet=true"],
+        )
     settings = validate(cfg)
     result = grow_network(settings)
     assert len(result.stages) == len(settings.stages) >= 1

@@ -6,7 +6,7 @@ import pytest
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 from tensorboard.plugins.hparams import plugin_data_pb2
 
-from torchgrow.dashboard import Dashboard, hparam_values
+from torchgrow.dashboard import Dashboard, hparam_values, key_hparams
 from torchgrow.engine import simulate_network
 from torchgrow.figures import body_legs_figure
 from torchgrow.growth import grow_network
@@ -93,6 +93,18 @@ def test_hparam_values_flattens_configs_to_plugin_types():
     assert flat == {"growth.module_sizes": "2:2:3", "growth.max_modules": "null", "seed": 3, "quiet": True}
 
 
+def test_key_hparams_keeps_the_settings_experiments_vary_plus_extra_keys():
+    config = {"neuron": {"name": "mmm", "K": [0, 1]}, "es": {"mu": 10, "sigma": 0.05}, "seed": 2, "quiet": True}
+    assert key_hparams(config) == {"neuron.name": "mmm", "es.mu": 10, "seed": 2}
+    assert key_hparams(config, extra=["es.sigma", "+quiet"]) == {
+        "neuron.name": "mmm",
+        "es.mu": 10,
+        "seed": 2,
+        "es.sigma": 0.05,
+        "quiet": True,
+    }
+
+
 def test_close_without_hparams_writes_no_hparams(tmp_path):
     dash = Dashboard(tmp_path, {"seed": 0})
     dash.close()
@@ -101,3 +113,19 @@ def test_close_without_hparams_writes_no_hparams(tmp_path):
     with pytest.raises(KeyError):
         acc.PluginTagToContent("hparams")
     assert acc.Tags()["tensors"] == ["config/text_summary"]
+
+
+def test_a_resumed_dashboard_writes_no_second_config_and_keeps_the_module_history(tmp_path):
+    from torchgrow.growth import ModuleRecord
+    from torchgrow.network import ModularNetwork
+
+    first = ModuleRecord(index=1, size=2, best_fitness=300.0, generations=5, evaluations=50, kept=True, wall_s=0.1)
+    dash = Dashboard(tmp_path, {"seed": 0}, resumed=True, max_fitness=454, history=[first])
+    second = ModuleRecord(index=2, size=2, best_fitness=320.0, generations=5, evaluations=50, kept=True, wall_s=0.1)
+    dash.module(second, ModularNetwork(neuron="sadm"))
+    assert [r.index for r in dash.records] == [1, 2]
+    dash.close()
+    acc = EventAccumulator(str(tmp_path), size_guidance={"images": 0})
+    acc.Reload()
+    assert "config/text_summary" not in acc.Tags()["tensors"]
+    assert [i.step for i in acc.Images("figures/fitness_per_module")] == [2]

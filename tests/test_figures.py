@@ -72,3 +72,19 @@ def test_sweep_figure_uses_a_numeric_axis_for_numbers_and_ticks_for_the_rest():
     assert bottom.get_xlabel() == "seed" and top.get_ylabel() == "best fitness"
     plans = sweep_figure(["[2]", "[2,2]"], [39.0, 48.0], [2, 4], xlabel="growth.module_sizes")
     assert [t.get_text() for t in plans.axes[1].get_xticklabels()] == ["[2]", "[2,2]"]
+
+
+def test_the_dashboard_pngs_linked_from_the_docs_exist_and_are_small():
+    import re
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    links = set()
+    for page in (root / "README.md", *(root / "docs").glob("*.md")):
+        base = page.parent
+        links |= {
+            (base / link).resolve() for link in re.findall(r"\]\(((?:docs/)?img/[\w.-]+\.png)\)", page.read_text())
+        }
+    assert len(links) >= 6
+    for path in links:
+        assert path.read_bytes()[:4] == b"\x89PNG" and path.stat().st_size < 150_000, path

@@ -70,13 +70,38 @@ def hparam_values(values: dict[str, Any]) -> dict[str, bool | int | float | str]
     return out
 
 
+KEY_HPARAMS = (
+    "body.name",
+    "body.actuator",
+    "neuron.name",
+    "placement.name",
+    "es.mu",
+    "es.lam",
+    "growth.module_sizes",
+    "growth.generations",
+    "seed",
+)
+"""The settings the thesis' experiments vary (5.3-6.5): the HPARAMS columns ``key_hparams`` selects."""
+
+
+def key_hparams(config: dict[str, Any], extra: Sequence[str] = ()) -> dict[str, bool | int | float | str]:
+    """The ``KEY_HPARAMS`` of ``config`` plus the dotted keys ``extra`` (e.g. a sweep's overrides), flattened.
+
+    A short list keeps TensorBoard's HPARAMS table readable; keys the config
+    lacks are left out.
+    """
+    flat = hparam_values(config)
+    keys = list(KEY_HPARAMS) + [k.lstrip("+~") for k in extra if k.lstrip("+~") not in KEY_HPARAMS]
+    return {k: flat[k] for k in keys if k in flat}
+
+
 class Dashboard:
     """Writes a run's TensorBoard events: the thesis' figures as a live dashboard (6.2-6.5).
 
     ``max_fitness`` draws the body's maximum on the fitness-per-module figure;
     ``history`` gives the records of modules grown before (a resumed run), so that
-    figure still starts at module 1; ``resumed`` notes the resumption in the
-    config text instead of writing the config a second time.
+    figure still starts at module 1; ``resumed`` (a run continued from a
+    checkpoint, whose rewound event files hold the config) writes no config text.
     """
 
     def __init__(
@@ -91,9 +116,7 @@ class Dashboard:
         self.writer = SummaryWriter(log_dir=str(log_dir))
         self.max_fitness = max_fitness
         self.records: list[ModuleRecord] = list(history)
-        if resumed:
-            self.writer.add_text("config", "run resumed from a checkpoint with the config above", len(self.records))
-        else:
+        if not resumed:  # a resumed run's event files hold the config already (checkpoint.rewind_events)
             self.writer.add_text("config", _table(_flatten(config)), 0)
 
     def generation(

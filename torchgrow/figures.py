@@ -56,11 +56,16 @@ def leg_trace_figure(
 def body_legs_figure(body: object, positions: torch.Tensor, *, title: str = "") -> Figure:
     """``leg_trace_figure`` with the band and range of ``body``'s actuator, where it has one (5.4)."""
     actuator = getattr(body, "actuator", None)
+    legs = getattr(body, "legs", None)
+    labels = None
+    if isinstance(legs, (list, tuple)) and len(legs) == positions.shape[-1]:
+        labels = [f"{leg} leg" for leg in legs]
     return leg_trace_figure(
         positions,
         contact=getattr(actuator, "contact", None),
         full_range=getattr(actuator, "positions", None),
         title=title,
+        labels=labels,
     )
 
 
@@ -131,6 +136,8 @@ def network_graph_figure(
     Module 1 sits at the bottom next to the actuators it drives, later modules
     above it; each arrow is a connection that is on, coloured by the module whose
     evolution made it (thick: a later module driving an earlier neuron).
+    ``labels`` name the actuators (default: the biped's legs for two outputs,
+    else ``actuator k``); ``first_id`` is the first neuron id shown (the thesis: 1).
     """
     pos, r = _graph_layout(network)
     xs = [p[0] for p in pos.values()] or [0.0]
@@ -144,7 +151,7 @@ def network_graph_figure(
         style = {"arrowstyle": "-|>", "mutation_scale": 9, "color": module_colour(c.module), "alpha": 0.75}
         _arrow(ax, src, pos[f"n{c.target}"], r, lw=2.0 if c.later else 0.9, **style)
     joints = len(network.outputs)
-    names = list(labels or LEG_NAMES.get(joints, [f"actuator {a}" for a in range(joints)]))
+    names = list(labels or (LEG_NAMES[2] if joints == 2 else [f"actuator {a}" for a in range(joints)]))
     for a, o in enumerate(network.outputs):
         (x0, y0), (x1, y1) = pos[f"n{o}"], pos[f"a{a}"]
         ax.annotate("", (x1, y1 + 0.25), (x0, y0 - r), arrowprops={"arrowstyle": "-|>", "ls": "--", "color": "black"})

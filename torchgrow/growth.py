@@ -104,6 +104,7 @@ GrowthResult = GrowthState
 GenerationHook = Callable[[int, int, ESState, torch.Tensor, float], None]
 ModuleHook = Callable[[ModuleRecord, ModularNetwork], None]
 CheckpointHook = Callable[[GrowthState, torch.Generator], None]
+ModuleStartHook = Callable[[int, int, int, int], None]
 
 
 def _evaluate(spec: GenomeSpec, pop: Population, settings: Settings, where: str) -> torch.Tensor:
@@ -186,6 +187,7 @@ def grow_network(
     on_generation: GenerationHook | None = None,
     on_module: ModuleHook | None = None,
     on_checkpoint: CheckpointHook | None = None,
+    on_module_start: ModuleStartHook | None = None,
     checkpoint_every: int = 0,
     network: ModularNetwork | None = None,
     resume: tuple[GrowthState, torch.Tensor] | None = None,
@@ -197,6 +199,8 @@ def grow_network(
     ``on_checkpoint(state, generator)`` is called after every module, every
     ``checkpoint_every`` generations (0: never mid-module) and when growth ends;
     ``resume=(state, generator_state)`` continues a checkpointed run exactly.
+    ``on_module_start(index, size, generations, stage)`` announces each module
+    (1-based index, its size, its generation budget, its stage).
     """
     generator = torch.Generator(device=settings.device).manual_seed(settings.seed)
     n_stages = max(len(settings.stages), 1)
@@ -215,6 +219,9 @@ def grow_network(
     step = state.generations + (state.current.generations + 1 if state.current else 0)
     stage = staged(state.stage)
     spec = _spec(state, stage, state.current.size) if state.current else None
+    if state.current is not None and on_module_start:  # resumed inside a module
+        cur = state.current
+        on_module_start(cur.index + 1, cur.size, stage.growth.generations, state.stage)
     while not state.done:
         t0 = time.perf_counter()
         stage = staged(state.stage)
@@ -230,6 +237,9 @@ def grow_network(
                 if on_checkpoint:
                     on_checkpoint(state, generator)
                 continue
+            if on_module_start:
+                nxt = stage.growth.size_of(len(state.stage_modules()))
+                on_module_start(len(state.modules) + 1, nxt, stage.growth.generations, state.stage)
             spec, pop, fitness = _start_module(state, stage, generator)
             evals = len(pop)
         elif _module_finished(state.current, stage):

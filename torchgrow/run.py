@@ -21,12 +21,13 @@ from omegaconf import DictConfig, OmegaConf
 from torchgrow.atomic import atomic_write_text
 from torchgrow.checkpoint import Checkpointer, load_latest, rewind_events
 from torchgrow.config import ConfigError, Settings, validate
-from torchgrow.dashboard import Dashboard
+from torchgrow.dashboard import Dashboard, key_hparams
 from torchgrow.engine import simulate_network
 from torchgrow.figures import fitness_per_module_figure, leg_trace_figure, save_figure
 from torchgrow.growth import GrowthResult, GrowthState, ModuleRecord, grow_network
 from torchgrow.io import network_to_json
 from torchgrow.network import ModularNetwork
+from torchgrow.progress import Progress
 
 
 def _legs(settings: Settings, network: ModularNetwork, title: str):
@@ -68,7 +69,14 @@ def grow(cfg: DictConfig | dict, run_dir: str | Path | None = None, *, stream: T
             raise ConfigError(f"run directory {run_dir} already holds a run's results; choose a new one")
         config = OmegaConf.to_container(cfg, resolve=True) if isinstance(cfg, DictConfig) else dict(cfg)
         config.pop("hydra", None)
-    dash = Dashboard(run_dir / "tb", config, resumed=checkpoint is not None)
+    dash = Dashboard(
+        run_dir / "tb",
+        config,
+        resumed=checkpoint is not None,
+        max_fitness=_stage(settings, checkpoint.state.stage if checkpoint else 0).body.max_fitness,
+        history=checkpoint.state.modules if checkpoint else (),
+    )
+    progress = Progress(quiet=settings.quiet, stream=out, max_fitness=settings.body.max_fitness)
     ckpt = settings.checkpoint
     saver = Checkpointer(run_dir, config=config, keep=ckpt.keep, start=checkpoint.sequence if checkpoint else 0)
     body = settings.body
@@ -87,23 +95,24 @@ def grow(cfg: DictConfig | dict, run_dir: str | Path | None = None, *, stream: T
         stage = _stage(settings, record.stage)
         _, fig = _legs(stage, network, f"{len(network.growth_modules)} modules, {_plan(network.module_sizes)}")
         dash.module(record, network, fig)
-        if not settings.quiet:
-            if len(settings.stages) > 1 and record.stage != shown_stage[0]:
-                shown_stage[0] = record.stage
-                st = settings.stages[record.stage]
-                print(
-                    f"stage {record.stage + 1} ({st.name}): body {st.body.describe()}, placement "
-                    f"{st.placement.name}, max fitness {st.body.max_fitness:g}",
-                    file=out,
-                    flush=True,
-                )
-            note = "" if record.kept else " (discarded: below the network's best)"
+        progress.module_end(record)
+
+    def on_module_start(index: int, size: int, generations: int, stage: int) -> None:
+        progress.max_fitness = dash.max_fitness = _stage(settings, stage).body.max_fitness
+        if not settings.quiet and len(settings.stages) > 1 and stage != shown_stage[0]:
+            shown_stage[0] = stage
+            st = settings.stages[stage]
             print(
-                f"module {record.index}: {record.size} neurons, best {record.best_fitness:g} / "
-                f"{stage.body.max_fitness:g}, {record.generations} generations, {record.wall_s:.1f} s{note}",
+                f"stage {stage + 1} ({st.name}): body {st.body.describe()}, placement "
+                f"{st.placement.name}, max fitness {st.body.max_fitness:g}",
                 file=out,
                 flush=True,
             )
+        progress.module_start(index, size, generations)
+
+    def on_generation(step: int, module_gen: int, es: Any, fitness: torch.Tensor, evals_per_s: float) -> None:
+        dash.generation(step, module_gen, es, fitness, evals_per_s)
+        progress.generation(module_gen, es.best_fitness, float(fitness.mean()), evals_per_s)
 
     def on_checkpoint(state: GrowthState, generator: torch.Generator) -> None:
         saver.save(state, generator, flush=dash.writer.flush)
@@ -111,19 +120,28 @@ def grow(cfg: DictConfig | dict, run_dir: str | Path | None = None, *, stream: T
     try:
         result = grow_network(
             settings,
-            on_generation=dash.generation,
+            on_generation=on_generation,
             on_module=on_module,
             on_checkpoint=on_checkpoint,
+            on_module_start=on_module_start,
             checkpoint_every=ckpt.every,
             resume=(checkpoint.state, checkpoint.rng) if checkpoint else None,
         )
     except Exception as err:
+        progress.close()
         dash.close()
         raise RunError(
             f"{err}; the run's checkpoints are kept in {saver.dir}: fix the cause and continue it with resume={run_dir}"
         ) from err
-    dash.close()
-    return _finish(settings, result, run_dir, out)
+    progress.close()
+    summary = _finish(settings, result, run_dir, out)
+    metrics = {
+        "final/best_fitness": summary["best_fitness"],
+        "final/share_of_max": summary["best_fitness"] / summary["max_fitness"] if summary["max_fitness"] else 1.0,
+        "final/neurons": summary["neurons"],
+    }
+    dash.close(hparams=key_hparams(config), metrics=metrics)
+    return summary
 
 
 class RunError(RuntimeError):

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import io
 import json
-import subprocess
+import runpy
 import sys
 from pathlib import Path
 
@@ -36,20 +36,18 @@ def _fitness(text: str) -> float:
     return float(line.split()[1])
 
 
-def test_script_reproduces_the_fitness_of_the_summary_and_writes_the_leg_trace(grown_run):
+def test_script_reproduces_the_fitness_of_the_summary_and_writes_the_leg_trace(grown_run, monkeypatch, capsys):
     summary = json.loads((grown_run / "summary.json").read_text())
     network = grown_run / summary["network_file"]
-    proc = subprocess.run(
-        [sys.executable, str(ROOT / "scripts" / "simulate.py"), str(network)],
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
-    assert proc.returncode == 0, proc.stderr
-    assert _fitness(proc.stdout) == summary["best_fitness"]
-    assert f"/ {summary['max_fitness']:g}" in proc.stdout and "warning" not in proc.stderr
+    monkeypatch.setattr(sys, "argv", ["simulate.py", str(network)])
+    with pytest.raises(SystemExit) as exit_info:
+        runpy.run_path(str(ROOT / "scripts" / "simulate.py"), run_name="__main__")
+    out, err = capsys.readouterr()
+    assert exit_info.value.code == 0, err
+    assert _fitness(out) == summary["best_fitness"]
+    assert f"/ {summary['max_fitness']:g}" in out and "warning" not in err
     legs = grown_run / "network_legs.png"
-    assert f"legs: {legs}" in proc.stdout and legs.read_bytes()[:4] == b"\x89PNG"
+    assert f"legs: {legs}" in out and legs.read_bytes()[:4] == b"\x89PNG"
 
 
 def test_existing_figures_are_never_overwritten(grown_run, tmp_path):
@@ -75,8 +73,8 @@ def test_body_overrides_change_the_simulation(grown_run, tmp_path):
 @pytest.mark.parametrize(
     "args,message",
     [
-        (["body.actuator=7"], "unknown actuator 7"),
-        (["wings=2"], "unknown body key 'wings'; body 'biped' accepts: actuator, steps"),
+        (["body.actuator=7"], "body 'biped': unknown actuator model actuator=7"),
+        (["wings=2"], "unknown body key 'wings'; body 'biped' accepts: "),
         (["steps"], "expected body.KEY=VALUE"),
         (["body.name=tripod"], "unknown body; expected one of: biped"),
     ],

@@ -5,9 +5,12 @@ from __future__ import annotations
 import csv
 import io
 import json
+import os
+import signal
 import subprocess
 import sys
 from pathlib import Path
+from subprocess import PIPE
 
 import pytest
 import yaml
@@ -22,27 +25,28 @@ LAUNCHERS = ROOT / "conf" / "hydra" / "launcher"
 def sweep(tmp_path_factory) -> Path:
     """A real 2-point sweep over module plans, run in parallel by Hydra's joblib launcher."""
     sweep_dir = tmp_path_factory.mktemp("sweep") / "multirun"
-    proc = subprocess.run(
-        [
-            sys.executable,
-            str(ROOT / "scripts" / "grow.py"),
-            "-m",
-            "hydra/launcher=joblib",
-            "hydra.launcher.n_jobs=2",
-            "es.mu=10",
-            "es.lam=30",
-            "growth.generations=2",
-            "growth.module_sizes=[2],[2,2]",
-            "quiet=true",
-            f"hydra.sweep.dir={sweep_dir}",
-        ],
-        capture_output=True,
-        text=True,
-        cwd=ROOT,
-        timeout=300,
-    )
-    assert proc.returncode == 0, proc.stderr
-    assert "Joblib" in proc.stdout + proc.stderr  # the joblib launcher ran the jobs
+    args = [
+        sys.executable,
+        str(ROOT / "scripts" / "grow.py"),
+        "-m",
+        "hydra/launcher=joblib",
+        "hydra.launcher.n_jobs=2",
+        "es.mu=10",
+        "es.lam=30",
+        "growth.generations=2",
+        "growth.module_sizes=[2],[2,2]",
+        "quiet=true",
+        f"hydra.sweep.dir={sweep_dir}",
+    ]
+    with subprocess.Popen(args, cwd=ROOT, stdout=PIPE, stderr=PIPE, text=True, start_new_session=True) as proc:
+        try:
+            stdout, stderr = proc.communicate(timeout=240)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)  # the launcher and its joblib workers
+            stdout, stderr = proc.communicate()
+            pytest.fail(f"the joblib sweep did not finish in 240 s:\n{stdout}\n{stderr}")
+    assert proc.returncode == 0, stderr
+    assert "Joblib" in stdout + stderr  # the joblib launcher ran the jobs
     return sweep_dir
 
 
@@ -71,6 +75,20 @@ def test_summary_has_one_row_per_run_with_the_swept_values_and_results(sweep):
     before = (sweep / "sweep_summary.csv").read_bytes()
     assert _run(str(sweep))[0] == 2 and (sweep / "sweep_summary.csv").read_bytes() == before
     assert _run(str(sweep), "--force")[0] == 0
+
+
+def test_every_run_of_the_sweep_fills_the_hparams_plugin_with_its_swept_value(sweep):
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+    from tensorboard.plugins.hparams import plugin_data_pb2
+
+    plans = []
+    for run_dir in sorted(p for p in sweep.iterdir() if (p / "tb").is_dir()):
+        acc = EventAccumulator(str(run_dir / "tb"))
+        acc.Reload()
+        content = acc.PluginTagToContent("hparams")["_hparams_/session_start_info"]
+        hparams = plugin_data_pb2.HParamsPluginData.FromString(content).session_start_info.hparams
+        plans.append(hparams["growth.module_sizes"].string_value)
+    assert plans == ["2", "2:2"]  # one HPARAMS row per run, in one `tensorboard --logdir <sweep dir>` view
 
 
 def _fake_run(root: Path, name: str, overrides: list[str], summary: dict | None) -> None:
@@ -102,8 +120,9 @@ def test_bad_multirun_dirs_exit_2_with_one_line(tmp_path, capsys):
 
 
 def _compose(launcher: str):
-    import torchgrow.config  # noqa: F401  (registers the config schemas with Hydra)
     from hydra import compose, initialize_config_dir
+
+    import torchgrow.config  # noqa: F401  (registers the config schemas with Hydra)
 
     with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base=None):
         return compose("config", overrides=[f"hydra/launcher={launcher}"], return_hydra_config=True)

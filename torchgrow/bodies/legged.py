@@ -193,9 +193,8 @@ class LeggedBody(Body):
         self.n_sensors = 0
         n = len(self.legs)
         group_of = {leg: k for k, g in enumerate(groups) for leg in g}
-        same = torch.tensor([[group_of[a] == group_of[b] and a != b for b in self.legs] for a in self.legs])
-        self._same = same.float()
-        self._other = torch.tensor([[group_of[a] != group_of[b] for b in self.legs] for a in self.legs]).float()
+        self._group_index = [group_of[leg] for leg in self.legs]
+        self._members = [[i for i, leg in enumerate(self.legs) if group_of[leg] == k] for k, _ in enumerate(groups)]
         self._relations = max(n - 1, 1)
         self._per_group = n / len(groups)
         if max_fitness is not None and max_fitness < 0:
@@ -221,23 +220,35 @@ class LeggedBody(Body):
         ps, ms = pos.unbind(0), move.unbind(0)
         for k in range(steps):
             torch.add(ps[k], ms[k], out=ps[k + 1]).clamp_(0, top)
-        before = pos[:-1]
-        pushes = hips & (before < top)
-        swings = ~hips & (before > 0)
-        stroke = hips & (before >= lo) & (before <= hi - 1)
-        drag = None
-        if self.dof == 2:
-            down = ~fire[..., n : 2 * n]
-            pushes, stroke = pushes & down, stroke & down
-            drag = ~hips & down & (before >= lo + 1) & (before <= hi)  # foot on the ground, swung forward
+        before = pos[:-1].permute(2, 0, 1)  # (legs, T, P): per-leg slices for the scoring below
+        legs = hips.permute(2, 0, 1)
+        lifts = fire[..., n : 2 * n].permute(2, 0, 1) if self.dof == 2 else None
+        pushes, swings, strokes, drags = [], [], [], []
+        for i in range(n):  # a few legs, outside the time loop: whole (T, P) tensors each
+            back, at = legs[i], before[i]
+            push, swing = back & (at < top), ~back & (at > 0)
+            stroke = back & (at >= lo) & (at <= hi - 1)
+            if lifts is not None:
+                down = ~lifts[i]
+                push, stroke = push & down, stroke & down
+                drags.append(~back & down & (at >= lo + 1) & (at <= hi))  # foot on the ground, swung forward
+            pushes.append(push)
+            swings.append(swing)
+            strokes.append(stroke)
         if n == 1:
-            reward = stroke[..., 0].to(dtype)
+            reward = strokes[0].to(dtype)
         else:
-            dev = fire.device
-            holds = pushes.to(dtype) @ self._same.to(dev).T + swings.to(dtype) @ self._other.to(dev).T
-            reward = (stroke.to(dtype) * holds).sum(-1) / self._relations
-        if drag is not None:
-            reward = reward - drag.to(dtype).sum(-1)
+            group_push = [sum(pushes[i].to(dtype) for i in members) for members in self._members]
+            group_swing = [sum(swings[i].to(dtype) for i in members) for members in self._members]
+            all_swing = sum(group_swing)
+            reward = torch.zeros(steps, batch, dtype=dtype, device=fire.device)
+            for i in range(n):
+                g = self._group_index[i]
+                holds = group_push[g] - pushes[i].to(dtype) + all_swing - group_swing[g]
+                reward += strokes[i].to(dtype) * holds
+            reward /= self._relations
+        for drag in drags:
+            reward = reward - drag.to(dtype)
         return Rollout(reward.sum(0) / (self._per_group if n > 1 else 1), pos[1:])
 
     @property

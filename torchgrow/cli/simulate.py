@@ -16,6 +16,7 @@ from __future__ import annotations
 import argparse
 import inspect
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any, TextIO
 
@@ -48,6 +49,25 @@ def parse_overrides(items: list[str]) -> dict[str, Any]:
     return out
 
 
+_NAMED = (inspect.Parameter.KEYWORD_ONLY, inspect.Parameter.POSITIONAL_OR_KEYWORD)
+
+
+def constructor_keys(factory: Callable[..., Body]) -> list[str]:
+    """The keyword arguments a body factory accepts, following ``**kwargs`` up a class's bases."""
+    if not isinstance(factory, type):
+        return [p.name for p in inspect.signature(factory).parameters.values() if p.kind in _NAMED]
+    keys: list[str] = []
+    for klass in factory.__mro__:
+        init = klass.__dict__.get("__init__")
+        if init is None:
+            continue
+        params = list(inspect.signature(init).parameters.values())[1:]  # without self
+        keys += [p.name for p in params if p.kind in _NAMED and p.name not in keys]
+        if not any(p.kind is p.VAR_KEYWORD for p in params):
+            break
+    return keys
+
+
 def build_body(recorded: Any, overrides: dict[str, Any], where: str) -> Body:
     """The body recorded in a network file (its ``describe()`` dict), with ``overrides`` applied."""
     info = dict(recorded) if isinstance(recorded, dict) else {}
@@ -56,11 +76,7 @@ def build_body(recorded: Any, overrides: dict[str, Any], where: str) -> Body:
         raise UsageError(f"{where}: the file records no body; name one with body.name=NAME")
     if name not in BODIES:
         raise UsageError(f"body.name={name!r}: unknown body; expected one of: {', '.join(BODIES)}")
-    accepted = [
-        p.name
-        for p in inspect.signature(BODIES[name]).parameters.values()
-        if p.kind in (p.KEYWORD_ONLY, p.POSITIONAL_OR_KEYWORD)
-    ]
+    accepted = constructor_keys(BODIES[name])
     unknown = sorted(set(overrides) - set(accepted))
     if unknown:
         raise UsageError(f"unknown body key {unknown[0]!r}; body {name!r} accepts: {', '.join(accepted) or 'none'}")
@@ -68,7 +84,7 @@ def build_body(recorded: Any, overrides: dict[str, Any], where: str) -> Body:
     try:
         return make_body(name, **settings)
     except (TypeError, ValueError) as err:
-        raise UsageError(f"body {name!r} with {settings}: {err}") from None
+        raise UsageError(f"body {name!r}: {err}") from None
 
 
 def output_figures(body: Body, sim: Simulation, *, title: str) -> dict[str, Figure]:
