@@ -36,6 +36,13 @@ class Simulation:
     positions: torch.Tensor
 
 
+def _output_selector(outputs: list[int]) -> slice | list[int]:
+    """A slice when the output neurons are consecutive (a view instead of a gather)."""
+    if outputs and outputs == list(range(outputs[0], outputs[0] + len(outputs))):
+        return slice(outputs[0], outputs[0] + len(outputs))
+    return outputs
+
+
 def run_network(cand: Candidates, model: NeuronModel, steps: int, sensors: torch.Tensor | None) -> torch.Tensor:
     """Every neuron's output at every step, (T, P, N), for the candidates' networks (5.2)."""
     w_n, w_s = cand.w_n, cand.w_s
@@ -73,7 +80,7 @@ def simulate(cand: Candidates, model: NeuronModel, body: Body, *, steps: int | N
         raise ValueError(f"network hears {cand.w_s.shape[2]} sensors, body {body.name!r} has {body.n_sensors}")
     sensors = body.sensor_inputs(p, device=cand.w_n.device, dtype=cand.w_n.dtype)
     outputs = run_network(cand, model, steps, sensors)
-    fire = outputs[:, :, cand.outputs] > FIRING_LEVEL
+    fire = outputs[:, :, _output_selector(cand.outputs)] > FIRING_LEVEL
     roll = body.rollout(fire)
     finite = torch.isfinite(roll.fitness)
     if not bool(finite.all()):

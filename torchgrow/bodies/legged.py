@@ -144,6 +144,14 @@ def walk_max_fitness(positions: int, lo: int, hi: int, steps: int) -> int:
     return gait_max_fitness(positions, lo, hi, steps, 2)
 
 
+def _count(flags: list[torch.Tensor]) -> torch.Tensor:
+    """How many of ``flags`` (bool or uint8 tensors of one shape) are set, as uint8."""
+    total = flags[0].view(torch.uint8) if flags[0].dtype == torch.bool else flags[0]
+    for f in flags[1:]:
+        total = total + (f.view(torch.uint8) if f.dtype == torch.bool else f)
+    return total
+
+
 class LeggedBody(Body):
     """Legs, actuator model and gait as data (thesis 5.4, 5.5, 6.3, 7.3)."""
 
@@ -235,21 +243,26 @@ class LeggedBody(Body):
             pushes.append(push)
             swings.append(swing)
             strokes.append(stroke)
+        u8 = torch.uint8  # counts of legs: bools viewed as bytes, summed exactly, no float passes
         if n == 1:
-            reward = strokes[0].to(dtype)
+            credit = strokes[0].view(u8).sum(0)
         else:
-            group_push = [sum(pushes[i].to(dtype) for i in members) for members in self._members]
-            group_swing = [sum(swings[i].to(dtype) for i in members) for members in self._members]
-            all_swing = sum(group_swing)
-            reward = torch.zeros(steps, batch, dtype=dtype, device=fire.device)
+            group_push = [
+                _count([pushes[i] for i in members]) if len(members) > 1 else None for members in self._members
+            ]
+            group_swing = [_count([swings[i] for i in members]) for members in self._members]
+            all_swing = _count(group_swing)
+            credit = 0
             for i in range(n):
                 g = self._group_index[i]
-                holds = group_push[g] - pushes[i].to(dtype) + all_swing - group_swing[g]
-                reward += strokes[i].to(dtype) * holds
-            reward /= self._relations
+                holds = all_swing - group_swing[g]
+                if group_push[g] is not None:
+                    holds = holds + (group_push[g] - pushes[i].view(u8))
+                credit = credit + (strokes[i].view(u8) * holds).sum(0)
+        distance = credit.to(dtype) / self._relations
         for drag in drags:
-            reward = reward - drag.to(dtype)
-        return Rollout(reward.sum(0) / (self._per_group if n > 1 else 1), pos[1:])
+            distance = distance - drag.view(u8).sum(0).to(dtype)
+        return Rollout(distance / (self._per_group if n > 1 else 1), pos[1:])
 
     @property
     def max_fitness(self) -> float:
