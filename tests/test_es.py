@@ -90,9 +90,9 @@ def test_init_size_and_all_off_genome_first(spec):
     assert pop.status.shape == (700, spec.n_status)
     assert pop.status.dtype == torch.bool
     assert not bool(pop.status[0].any())
-    # the others are drawn with status_init_p = 0.5
+    # the others are drawn with the default status_init_p = 0.2 (the share used by conf/es/default.yaml)
     share = float(pop.status[1:].float().mean())
-    assert 0.45 < share < 0.55
+    assert 0.17 < share < 0.23
     # real genes lie in their initial ranges
     assert bool((pop.real >= spec.init_lower).all()) and bool((pop.real <= spec.init_upper).all())
 

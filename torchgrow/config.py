@@ -21,41 +21,11 @@ from torchgrow.bodies import BODIES, Body, make_body
 from torchgrow.es import MuPlusLambda
 from torchgrow.neurons import NEURONS, NeuronModel
 from torchgrow.placement import PLACEMENTS, Placement
+from torchgrow.plan import CheckpointPlan, GrowthPlan
 
 
 class ConfigError(ValueError):
     """A config value is missing, unknown, of the wrong type or out of range."""
-
-
-@dataclass(frozen=True)
-class GrowthPlan:
-    """The module plan and stopping rules of the growth loop (thesis 5.6, 6.5)."""
-
-    module_sizes: tuple[int, ...] = (2, 2, 3)
-    max_modules: int | None = None
-    default_size: int = 2
-    generations: int = 50
-    patience: int = 2
-    module_patience: int | None = None
-
-    def size_of(self, index: int) -> int:
-        """Neurons in module ``index`` (0-based): the planned size, else ``default_size``."""
-        return self.module_sizes[index] if index < len(self.module_sizes) else self.default_size
-
-    @property
-    def n_modules(self) -> int:
-        """How many modules the plan allows at most."""
-        if self.max_modules is not None:
-            return self.max_modules
-        return len(self.module_sizes) or 10
-
-
-@dataclass(frozen=True)
-class CheckpointPlan:
-    """When to checkpoint and how many checkpoints to keep (see ``torchgrow.checkpoint``)."""
-
-    every: int = 10
-    keep: int = 3
 
 
 @dataclass(frozen=True)

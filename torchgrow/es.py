@@ -50,8 +50,8 @@ class MuPlusLambda:
     crossover_p: float = 0.85
     mutation_p: float = 0.25
     sigma: float = 0.05
-    status_flip_p: float = 0.02
-    status_init_p: float = 0.5
+    status_flip_p: float = 0.05
+    status_init_p: float = 0.2
 
     def __post_init__(self) -> None:
         if self.mu < 1 or self.lam < 1:

@@ -14,11 +14,15 @@ names its schema in its defaults list (``- /schema/body/biped@_here_``), and
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-from typing import Any, List, Optional  # noqa: UP035 -- OmegaConf needs typing generics
+from dataclasses import dataclass, field, fields, make_dataclass
+from typing import Any, List, Optional, get_args, get_origin, get_type_hints  # noqa: UP035 -- OmegaConf's generics
 
 from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING
+
+from torchgrow.es import MuPlusLambda
+from torchgrow.neurons import NEURONS, NeuronModel
+from torchgrow.plan import CheckpointPlan, GrowthPlan
 
 
 @dataclass
@@ -35,32 +39,34 @@ class LeggedSchema:
     max_fitness: Optional[float] = None  # noqa: UP045
 
 
-@dataclass
-class SadmSchema:
-    """``neuron=sadm``: initial ranges (a number or [low, high]) of T, P, alpha (5.2)."""
-
-    name: str = "sadm"
-    T: Any = field(default_factory=lambda: [-5.0, 1.0])
-    P: Any = field(default_factory=lambda: [-5.0, 1.0])
-    alpha: Any = field(default_factory=lambda: [0.0, 0.99])
+def neuron_schema(model: NeuronModel) -> type:
+    """The schema of ``neuron=<model>``: its name and an initial range (a number or [low, high]) per parameter."""
+    params = [(p.name, Any, field(default_factory=lambda p=p: list(p.init))) for p in model.params]
+    return make_dataclass(f"{model.name.capitalize()}Schema", [("name", str, field(default=model.name)), *params])
 
 
-@dataclass
-class MmmSchema:
-    """``neuron=mmm``: initial ranges of K, t1, t2, theta (5.2, Fig. 5-3)."""
+def _omegaconf_type(hint: Any) -> Any:
+    """A type OmegaConf accepts for ``hint`` (tuples become lists, ``X | None`` Optional)."""
+    args = [a for a in get_args(hint) if a is not Ellipsis]
+    if get_origin(hint) in (tuple, list):
+        return List[_omegaconf_type(args[0])]  # noqa: UP006
+    if type(None) in args:
+        return Optional[_omegaconf_type(next(a for a in args if a is not type(None)))]  # noqa: UP045
+    return hint
 
-    name: str = "mmm"
-    K: Any = field(default_factory=lambda: [0.0, 1.0])
-    t1: Any = field(default_factory=lambda: [1.0, 100.0])
-    t2: Any = field(default_factory=lambda: [0.0, 100.0])
-    theta: Any = field(default_factory=lambda: [0.0, 0.5])
 
-
-@dataclass
-class MpSchema:
-    """``neuron=mp``: no evolvable parameters (8.2)."""
-
-    name: str = "mp"
+def schema_of(cls: type, name: str) -> type:
+    """A mutable schema dataclass with the fields, types and defaults of the frozen dataclass ``cls``."""
+    hints = get_type_hints(cls)
+    out = []
+    for f in fields(cls):
+        default = f.default
+        if isinstance(default, (tuple, list)):
+            spec = field(default_factory=lambda d=default: list(d))
+        else:
+            spec = field(default=default)
+        out.append((f.name, _omegaconf_type(hints[f.name]), spec))
+    return make_dataclass(name, out)
 
 
 @dataclass
@@ -70,37 +76,9 @@ class PlacementSchema:
     name: str = "free"
 
 
-@dataclass
-class ESSchema:
-    """``es=default``: the (mu + lambda) ES (5.3)."""
-
-    mu: int = 100
-    lam: int = 600
-    crossover_p: float = 0.85
-    mutation_p: float = 0.25
-    sigma: float = 0.05
-    status_flip_p: float = 0.05
-    status_init_p: float = 0.2
-
-
-@dataclass
-class GrowthSchema:
-    """``growth``: the module plan and stopping rules (5.6)."""
-
-    module_sizes: List[int] = field(default_factory=lambda: [2, 2, 3])  # noqa: UP006
-    max_modules: Optional[int] = None  # noqa: UP045
-    default_size: int = 2
-    generations: int = 50
-    patience: int = 2
-    module_patience: Optional[int] = None  # noqa: UP045
-
-
-@dataclass
-class CheckpointSchema:
-    """``checkpoint``: how often to checkpoint and how many to keep."""
-
-    every: int = 10
-    keep: int = 3
+ESSchema = schema_of(MuPlusLambda, "ESSchema")  # ``es=default``: the (mu + lambda) ES (5.3)
+GrowthSchema = schema_of(GrowthPlan, "GrowthSchema")  # ``growth``: the module plan and stopping rules (5.6)
+CheckpointSchema = schema_of(CheckpointPlan, "CheckpointSchema")  # ``checkpoint``: when and how many
 
 
 @dataclass
@@ -125,9 +103,8 @@ def register() -> None:
     cs = ConfigStore.instance()
     cs.store(name="torchgrow_schema", node=TorchgrowSchema)
     cs.store(group="schema/body", name="legged", node=LeggedSchema)
-    cs.store(group="schema/neuron", name="sadm", node=SadmSchema)
-    cs.store(group="schema/neuron", name="mmm", node=MmmSchema)
-    cs.store(group="schema/neuron", name="mp", node=MpSchema)
+    for model in NEURONS.values():
+        cs.store(group="schema/neuron", name=model.name, node=neuron_schema(model))
     cs.store(group="schema/placement", name="placement", node=PlacementSchema)
     cs.store(group="schema/es", name="es", node=ESSchema)
 

@@ -1,0 +1,41 @@
+"""The growth plan and the checkpoint plan: what a run grows and when it saves (thesis 5.6, 6.5).
+
+Plain frozen dataclasses; ``torchgrow.config`` fills them from a validated config
+and ``torchgrow.schema`` derives the Hydra schemas of ``growth`` and
+``checkpoint`` from them, so their fields and defaults live here only.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class GrowthPlan:
+    """The module plan and stopping rules of the growth loop (thesis 5.6, 6.5)."""
+
+    module_sizes: tuple[int, ...] = (2, 2, 3)
+    max_modules: int | None = None
+    default_size: int = 2
+    generations: int = 50
+    patience: int = 2
+    module_patience: int | None = None
+
+    def size_of(self, index: int) -> int:
+        """Neurons in module ``index`` (0-based): the planned size, else ``default_size``."""
+        return self.module_sizes[index] if index < len(self.module_sizes) else self.default_size
+
+    @property
+    def n_modules(self) -> int:
+        """How many modules the plan allows at most."""
+        if self.max_modules is not None:
+            return self.max_modules
+        return len(self.module_sizes) or 10
+
+
+@dataclass(frozen=True)
+class CheckpointPlan:
+    """When to checkpoint and how many checkpoints to keep (see ``torchgrow.checkpoint``)."""
+
+    every: int = 10
+    keep: int = 3
