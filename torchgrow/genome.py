@@ -106,6 +106,8 @@ class GenomeSpec:
         self.init_lower = torch.tensor(ilo + [il] * n_w)
         self.init_upper = torch.tensor(ihi + [ih] * n_w)
         self.overridden: frozenset[str] = frozenset()
+        self._dense: tuple[torch.Tensor, torch.Tensor, dict[str, torch.Tensor]] | None = None
+        self._dense_neurons = -1
 
     @property
     def n_real(self) -> int:
@@ -172,7 +174,7 @@ class GenomeSpec:
     def decode(self, pop: Population) -> Candidates:
         """Dense whole-network tensors for every candidate; the frozen part is shared."""
         p = len(pop)
-        w_s0, w_n0, params0 = self.network.dense()
+        w_s0, w_n0, params0 = self._frozen_dense()
         dev, dt = pop.real.device, pop.real.dtype
         n_total, s, st = self.start + self.n, self.n_sensors, self.start
         w_in, w_out = self._weights(pop)
@@ -186,6 +188,13 @@ class GenomeSpec:
         new = self._split_params(pop.real)
         params = {k: torch.cat([params0[k].to(dev).expand(p, st), new[k]], 1) for k in new}
         return Candidates(w_s, w_n, params, self.outputs)
+
+    def _frozen_dense(self) -> tuple[torch.Tensor, torch.Tensor, dict[str, torch.Tensor]]:
+        """The frozen network's dense view, computed once: it cannot change while this module evolves."""
+        if self._dense is None or self._dense_neurons != self.network.n_neurons:
+            self._dense = self.network.dense()
+            self._dense_neurons = self.network.n_neurons
+        return self._dense
 
     def to_module(self, pop: Population, index: int = 0) -> GrowthModule:
         """The GrowthModule of genome ``index`` (raw weight genes kept, status applied as mask)."""
