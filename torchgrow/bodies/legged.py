@@ -140,8 +140,8 @@ def gait_max_fitness(positions: int, lo: int, hi: int, steps: int, groups: int |
 
 
 def walk_max_fitness(positions: int, lo: int, hi: int, steps: int) -> int:
-    """Exact maximum of the two-group (walk, trot) gait (5.4); see ``gait_max_fitness``."""
-    return gait_max_fitness(positions, lo, hi, steps, 2)
+    """Exact maximum of the biped walk, two one-leg groups (5.4); see ``gait_max_fitness``."""
+    return int(gait_max_fitness(positions, lo, hi, steps, 2))
 
 
 def _count(flags: list[torch.Tensor]) -> torch.Tensor:
