@@ -7,7 +7,7 @@ import json
 import torch
 
 from tests.conftest import tiny_config
-from torchgrow.growth import grow_network
+from torchgrow.growth import at_maximum, grow_network
 from torchgrow.io import network_to_dict
 
 
@@ -99,3 +99,12 @@ def test_library_use_as_in_the_readme(tmp_path):
     torchgrow.save_network(tmp_path / "net.json", result.network)
     net, _ = torchgrow.load_network(tmp_path / "net.json")
     assert torchgrow.simulate_network(net, settings.body).fitness.item() == result.best_fitness
+
+
+def test_a_fractional_maximum_is_reached_up_to_float32_rounding():
+    # the trot's maximum 454 2/3 (float64) as float32 fitness sums it: 454.66665649...
+    trot_max = 454 + 2 / 3
+    as_float32 = float(torch.tensor(trot_max, dtype=torch.float32))
+    assert as_float32 < trot_max and at_maximum(as_float32, trot_max)
+    assert at_maximum(trot_max, trot_max) and at_maximum(455.0, trot_max)
+    assert not at_maximum(454.5, trot_max) and not at_maximum(271.99, 272.0)

@@ -127,6 +127,19 @@ def _start_module(
     return spec, pop, fitness
 
 
+FITNESS_RTOL = 1e-5
+"""Relative tolerance of ``at_maximum``: fitness is summed in float32, maxima are exact."""
+
+
+def at_maximum(best: float, max_fitness: float) -> bool:
+    """Whether ``best`` has reached the body's theoretical maximum (5.6: stop growing there).
+
+    Fitness is accumulated in float32, so a fractional maximum (the trot's 454 2/3)
+    is met up to float32 rounding: within ``FITNESS_RTOL`` of it.
+    """
+    return best >= max_fitness - FITNESS_RTOL * max(1.0, abs(max_fitness))
+
+
 def _spec(state: GrowthState, settings: Settings, size: int) -> GenomeSpec:
     body = settings.body
     return GenomeSpec(state.network, settings.placement, size, body.n_actuators).with_init(settings.init_ranges)
@@ -134,7 +147,7 @@ def _spec(state: GrowthState, settings: Settings, size: int) -> GenomeSpec:
 
 def _module_finished(cur: ModuleProgress, settings: Settings) -> bool:
     plan = settings.growth
-    if cur.generations >= plan.generations or cur.es.best_fitness >= settings.body.max_fitness:
+    if cur.generations >= plan.generations or at_maximum(cur.es.best_fitness, settings.body.max_fitness):
         return True
     return plan.module_patience is not None and cur.stale >= plan.module_patience
 
@@ -161,7 +174,7 @@ def _finish_module(state: GrowthState, spec: GenomeSpec) -> ModuleRecord:
 def _stage_over(state: GrowthState, settings: Settings) -> bool:
     return (
         len(state.stage_modules()) >= settings.growth.n_modules
-        or state.best_fitness >= settings.body.max_fitness
+        or at_maximum(state.best_fitness, settings.body.max_fitness)
         or state.no_gain >= settings.growth.patience
     )
 
