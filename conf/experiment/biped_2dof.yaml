@@ -6,6 +6,7 @@ defaults:
   - override /body: biped
   - override /neuron: sadm
   - override /placement: free
+  - override /es: wide  # the thesis' sigma 0.05 left stage 2 at 200-219 of 436 on every seed
 
 stages:
   - name: walk_1dof
