@@ -17,6 +17,10 @@ import shutil
 import statistics
 from pathlib import Path
 
+import yaml
+
+from torchgrow.growth import at_maximum
+
 ROOT = Path(__file__).resolve().parents[1]
 
 THESIS = {
@@ -46,6 +50,20 @@ def _runs(exp_dir: Path) -> list[dict]:
     return runs
 
 
+def _es_line(run: dict) -> str:
+    """The ES the run used, from its Hydra config (``.hydra/config.yaml``), if recorded."""
+    cfg_path = run["_dir"] / ".hydra" / "config.yaml"
+    if not cfg_path.exists():
+        return ""
+    es = (yaml.safe_load(cfg_path.read_text()) or {}).get("es") or {}
+    if not es:
+        return ""
+    return (
+        f"ES: ({es.get('mu')} + {es.get('lam')}), crossover {es.get('crossover_p')}, mutation {es.get('mutation_p')}, "
+        f"sigma {es.get('sigma')}, status flip {es.get('status_flip_p')}, status init {es.get('status_init_p')}."
+    )
+
+
 def experiment_section(name: str, runs: list[dict], img_dir: Path, doc_dir: Path) -> list[str]:
     """Markdown lines for one experiment: a row per stage and the median run's figures."""
     where, claim = THESIS.get(name, ("", ""))
@@ -57,8 +75,8 @@ def experiment_section(name: str, runs: list[dict], img_dir: Path, doc_dir: Path
         "",
         f"Ours, seeds {', '.join(map(str, seeds))}: median (range).",
         "",
-        "| stage | best fitness | max | % of max | modules (median run) | generations | evaluations |",
-        "|---|---|---|---|---|---|---|",
+        "| stage | best fitness | max | % of max | at max | modules (median run) | generations | evaluations |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     n_stages = len(runs[0]["stages"])
     for k in range(n_stages):
@@ -68,8 +86,9 @@ def experiment_section(name: str, runs: list[dict], img_dir: Path, doc_dir: Path
         pct = [100 * b / mx if mx else 100.0 for b in best]
         order = sorted(range(len(runs)), key=lambda i: best[i])
         med = st[order[len(order) // 2]]
+        at_max = sum(at_maximum(b, mx) for b in best)
         lines.append(
-            f"| {st[0]['name']} | {_span(best)} | {mx:.1f} | {_span(pct, '{:.1f}')} | "
+            f"| {st[0]['name']} | {_span(best)} | {mx:.1f} | {_span(pct, '{:.1f}')} | {at_max}/{len(best)} | "
             f"{':'.join(map(str, med['module_sizes']))} | {_span([s['generations'] for s in st])} | "
             f"{_span([s['evaluations'] for s in st])} |"
         )
@@ -82,6 +101,9 @@ def experiment_section(name: str, runs: list[dict], img_dir: Path, doc_dir: Path
         f"{runs[0]['max_fitness']:.1f}; wall_s {_span(wall, '{:.1f}')} per run.",
         "",
     ]
+    es_line = _es_line(runs[0])
+    if es_line:
+        lines += [es_line, ""]
     order = sorted(range(len(runs)), key=lambda i: final[i])
     median_run = runs[order[len(order) // 2]]
     img_dir.mkdir(parents=True, exist_ok=True)
