@@ -17,7 +17,7 @@ from hydra import compose, initialize_config_dir
 
 import torchgrow.config  # noqa: F401 -- registers the config schemas
 from torchgrow.config import validate
-from torchgrow.growth import grow_network
+from torchgrow.growth import at_maximum, grow_network
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
 EXPERIMENTS = sorted(p.stem for p in (CONF / "experiment").glob("*.yaml"))
@@ -40,3 +40,10 @@ def test_experiment_reaches_95_percent_of_its_maximum(name):
     figure = THESIS_FIGURE.get(name)
     if figure is not None:
         assert best >= (figure if figure > 1 else figure * top), f"{name}: median {best} below the thesis' {figure}"
+
+
+@pytest.mark.slow
+def test_quadruped_trot_reaches_its_maximum():
+    """6.3: the trot is grown to its exact maximum (seed 0: 10 modules, 510 generations; the thesis needed 104)."""
+    result = _grow("quadruped_trot", 0)
+    assert at_maximum(result.best_fitness, result.max_fitness), (result.best_fitness, result.max_fitness)
