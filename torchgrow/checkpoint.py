@@ -79,6 +79,7 @@ def _state_to_dict(state: GrowthState) -> dict[str, Any]:
         "current": current,
         "stage": state.stage,
         "stages": records_as_dicts(state.stages),
+        "parts": {name: network_to_dict(net) for name, net in state.parts.items()},
     }
 
 
@@ -95,6 +96,7 @@ def _state_from_dict(data: dict[str, Any], device: str) -> GrowthState:
         wall_s=data["wall_s"],
         stage=data["stage"],
         stages=[StageRecord(**r) for r in data["stages"]],
+        parts={k: network_from_dict(v, source=f"checkpoint part {k}") for k, v in data.get("parts", {}).items()},
     )
     cur = data["current"]
     if cur is not None:

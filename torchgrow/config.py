@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, fields, replace
+from pathlib import Path
 from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
@@ -30,12 +31,25 @@ class ConfigError(ValueError):
 
 @dataclass(frozen=True)
 class Stage:
-    """One stage of a deconstraint curriculum: a body, a placement and a module plan (5.5, 5.6)."""
+    """One stage of a deconstraint curriculum: a body, a placement and a module plan (5.5, 5.6).
+
+    ``isolated``: the stage grows a new controlling network (8.2: "a new
+    controlling network was evolved at each stage. Connections were not allowed
+    between the different stages"); the network grown so far is kept as a part,
+    under its last stage's name, for later bodies (8.3) and the run's files.
+    ``source``: the stage starts from this saved network file (frozen) instead of
+    an empty network (it needs ``isolated`` or to be the first stage).
+    ``copies``: the stage starts from this many copies of its starting network
+    (7.4, "copy and paste"); the actuators are the copies' outputs in order.
+    """
 
     name: str
     body: Body
     placement: Placement
     growth: GrowthPlan
+    isolated: bool = False
+    source: str | None = None
+    copies: int = 1
 
 
 @dataclass(frozen=True)
@@ -159,12 +173,20 @@ def _growth(data: dict[str, Any]) -> GrowthPlan:
         _int(f"growth.module_sizes[{i}]", s, low=1)
     return GrowthPlan(
         module_sizes=tuple(sizes),
-        max_modules=_int("growth.max_modules", data.get("max_modules"), low=1, allow_none=True),
+        max_modules=_int("growth.max_modules", data.get("max_modules"), low=0, allow_none=True),
         default_size=_int("growth.default_size", data.get("default_size", 2), low=1),
         generations=_int("growth.generations", data.get("generations", 50), low=0),
         patience=_int("growth.patience", data.get("patience", 2), low=1),
         module_patience=_int("growth.module_patience", data.get("module_patience"), low=1, allow_none=True),
+        full_sensors=_bool("growth.full_sensors", data.get("full_sensors", False)),
+        hear_sensors=_bool("growth.hear_sensors", data.get("hear_sensors", False)),
     )
+
+
+def _bool(key: str, value: Any) -> bool:
+    if not isinstance(value, bool):
+        raise ConfigError(f"{key}={value!r}: expected true or false")
+    return value
 
 
 def _stages(cfg: DictConfig | dict, *, body_cfg: dict, placement: str, growth_cfg: dict) -> tuple[Stage, ...]:
@@ -180,22 +202,34 @@ def _stages(cfg: DictConfig | dict, *, body_cfg: dict, placement: str, growth_cf
         where = f"stages[{k}]"
         if not isinstance(entry, dict):
             raise ConfigError(f"{where}={entry!r}: expected a mapping with name, body, placement, growth")
-        _unknown(where, entry, {"name", "body", "placement", "growth"})
+        _unknown(where, entry, {"name", "body", "placement", "growth", "isolated", "source", "copies"})
         name = entry.get("name", f"stage{k + 1}")
+        own = dict(entry.get("body") or {})
+        base = body_cfg if own.get("name", body_cfg.get("name")) == body_cfg.get("name") else {}
         try:
-            body = _body({**body_cfg, **(entry.get("body") or {})})
+            body = _body({**base, **own})  # a stage naming another body starts from that body's defaults
             growth = _growth({**growth_cfg, **(entry.get("growth") or {})})
+            isolated = _bool("isolated", entry.get("isolated", False))
+            copies = _int("copies", entry.get("copies", 1), low=1)
         except ConfigError as err:
             raise ConfigError(f"{where} ({name}): {err}") from None
+        source = entry.get("source")
+        if source is not None:
+            if not isinstance(source, str) or not Path(source).is_file():
+                raise ConfigError(f"{where}.source={source!r}: no such network file")
+            if k and not isolated:
+                raise ConfigError(f"{where}.source: a stage that loads a network starts a new one; set isolated: true")
+        elif copies > 1 and (k == 0 or isolated):
+            raise ConfigError(f"{where}.copies={copies}: nothing to copy; give a source file or grow an earlier stage")
         pl = entry.get("placement", placement)
         if pl not in PLACEMENTS:
             raise ConfigError(f"{where}.placement={pl!r}: unknown placement; expected one of: {', '.join(PLACEMENTS)}")
-        if out and body.n_actuators < out[-1].body.n_actuators:
+        if out and not isolated and body.n_actuators < out[-1].body.n_actuators:
             raise ConfigError(
                 f"{where} ({name}): its body has {body.n_actuators} actuators, fewer than the "
                 f"{out[-1].body.n_actuators} of the stage before; deconstraint only adds actuators"
             )
-        out.append(Stage(str(name), body, Placement(pl), growth))
+        out.append(Stage(str(name), body, Placement(pl), growth, isolated, source, copies))
     return tuple(out)
 
 

@@ -8,7 +8,9 @@ preallocated output record.  At step k each neuron's input is
 sensors of this step; the sensor drive of all steps is one product before the
 loop).  The output neurons' spikes (output > 0.5) are then handed to the body,
 which scores the whole command sequence (bodies are open loop, see
-``torchgrow.bodies.base``).
+``torchgrow.bodies.base``).  A body with input patterns (8.2) adds the patterns
+as one more batch dimension; a body that sweeps (8.2) updates the modules one
+after another within each step.
 """
 
 from __future__ import annotations
@@ -29,7 +31,10 @@ class FitnessError(RuntimeError):
 
 @dataclass(frozen=True)
 class Simulation:
-    """Result of simulating P candidates: fitness (P,), outputs (T, P, N), joint positions (T, P, J)."""
+    """Result of simulating P candidates: fitness (P,), outputs (T, P, N), joint positions (T, P, J).
+
+    For a body with K patterns, outputs are (T, P, K, N) (positions as the body gives them).
+    """
 
     fitness: torch.Tensor
     outputs: torch.Tensor
@@ -43,22 +48,75 @@ def _output_selector(outputs: list[int]) -> slice | list[int]:
     return outputs
 
 
-def run_network(cand: Candidates, model: NeuronModel, steps: int, sensors: torch.Tensor | None) -> torch.Tensor:
-    """Every neuron's output at every step, (T, P, N), for the candidates' networks (5.2)."""
+def _sweep_steps(
+    ys: tuple[torch.Tensor, ...],
+    drives: tuple[torch.Tensor, ...] | None,
+    w_n: torch.Tensor,
+    model: NeuronModel,
+    params: dict[str, torch.Tensor],
+    state: tuple[torch.Tensor, ...],
+    sweep: tuple[tuple[int, int], ...],
+) -> None:
+    """Time steps that update the modules one after another (``Body.sweep``, thesis 8.2).
+
+    Each module hears the sensors of this step, the current output of every
+    module updated before it in ``sweep`` and the previous output of the others
+    (itself included).  A short Python loop over the modules, whole-population
+    tensors inside it.
+    """
+    blocks = [
+        (a, b, w_n[:, a:b, :].transpose(1, 2).contiguous(), {k: v[..., a:b] for k, v in params.items()})
+        for a, b in sweep
+    ]
+    for k in range(len(ys) - 1):
+        y = ys[k + 1]
+        y.copy_(ys[k])
+        for a, b, w_ab, p_ab in blocks:
+            s_ab = torch.bmm(y, w_ab)
+            if drives is not None:
+                s_ab += drives[k][..., a:b]
+            out, new = model.step(s_ab, p_ab, tuple(st[..., a:b] for st in state))
+            y[..., a:b] = out
+            for st, nw in zip(state, new, strict=True):
+                st[..., a:b] = nw
+
+
+def run_network(
+    cand: Candidates,
+    model: NeuronModel,
+    steps: int,
+    sensors: torch.Tensor | None,
+    *,
+    patterns: int = 0,
+    sweep: tuple[tuple[int, int], ...] | None = None,
+) -> torch.Tensor:
+    """Every neuron's output at every step, (T, P, N), for the candidates' networks (5.2).
+
+    With ``patterns`` K > 0 each candidate runs on K input patterns at once (fresh
+    state each, 8.2): ``sensors`` is (T, P, K, S) and the result (T, P, K, N); the
+    patterns are the row dimension of the batched products.  ``sweep`` (module
+    neuron ranges) updates the modules one after another within a step.
+    """
     w_n, w_s = cand.w_n, cand.w_s
     p, n = w_n.shape[0], w_n.shape[1]
+    k_pat = max(patterns, 1)
     dev, dt = w_n.device, w_n.dtype
     w_t = w_n.transpose(1, 2).contiguous()
-    record = torch.empty(steps + 1, p, 1, n, device=dev, dtype=dt)
+    record = torch.empty(steps + 1, p, k_pat, n, device=dev, dtype=dt)
     record[0].fill_(model.rest_output)
     drive = None
     if sensors is not None and w_s.shape[2] > 0:
-        drive = torch.einsum("tps,pns->tpn", sensors.to(dt), w_s).unsqueeze(2).contiguous()
-    s = torch.empty(p, 1, n, device=dev, dtype=dt)
-    state = model.init_state((p, 1, n), s)
+        x = sensors if patterns else sensors.unsqueeze(2)
+        if x.shape[:3] != (steps, p, k_pat):
+            raise ValueError(f"sensor inputs have shape {tuple(sensors.shape)}: expected {steps} steps, {p} candidates")
+        drive = torch.einsum("tpks,pns->tpkn", x.to(dt), w_s).contiguous()
+    s = torch.empty(p, k_pat, n, device=dev, dtype=dt)
+    state = model.init_state((p, k_pat, n), s)
     params = {k: v.unsqueeze(1) for k, v in cand.params.items()}
     ys = record.unbind(0)  # per-step views, made once: indexing inside the loop costs more
-    if drive is None:
+    if sweep is not None:
+        _sweep_steps(ys, None if drive is None else drive.unbind(0), w_n, model, params, state, sweep)
+    elif drive is None:
         for k in range(steps):
             torch.bmm(ys[k], w_t, out=s)
             _, state = model.step(s, params, state, out=ys[k + 1])
@@ -67,7 +125,7 @@ def run_network(cand: Candidates, model: NeuronModel, steps: int, sensors: torch
         for k in range(steps):
             torch.baddbmm(drives[k], ys[k], w_t, out=s)
             _, state = model.step(s, params, state, out=ys[k + 1])
-    return record[1:, :, 0]
+    return record[1:] if patterns else record[1:, :, 0]
 
 
 def simulate(cand: Candidates, model: NeuronModel, body: Body, *, steps: int | None = None) -> Simulation:
@@ -79,8 +137,9 @@ def simulate(cand: Candidates, model: NeuronModel, body: Body, *, steps: int | N
     if cand.w_s.shape[2] != body.n_sensors:
         raise ValueError(f"network hears {cand.w_s.shape[2]} sensors, body {body.name!r} has {body.n_sensors}")
     sensors = body.sensor_inputs(p, device=cand.w_n.device, dtype=cand.w_n.dtype)
-    outputs = run_network(cand, model, steps, sensors)
-    fire = outputs[:, :, _output_selector(cand.outputs)] > FIRING_LEVEL
+    sweep = (cand.sweep or None) if body.sweep else None
+    outputs = run_network(cand, model, steps, sensors, patterns=body.n_patterns, sweep=sweep)
+    fire = outputs[..., _output_selector(cand.outputs)] > FIRING_LEVEL
     roll = body.rollout(fire)
     finite = torch.isfinite(roll.fitness)
     if not bool(finite.all()):
@@ -102,6 +161,7 @@ def network_candidates(network: ModularNetwork, *, device: torch.device | str = 
         w_n.unsqueeze(0).to(device),
         {k: v.unsqueeze(0).to(device) for k, v in params.items()},
         list(network.outputs),
+        network.sweep_order(),
     )
 
 

@@ -52,12 +52,29 @@ class Candidates:
     w_n: torch.Tensor  # (P, N, N)
     params: dict[str, torch.Tensor]  # each (P, N)
     outputs: list[int]
+    sweep: tuple[tuple[int, int], ...] = ()  # module neuron ranges in sweep order (ModularNetwork.sweep_order)
 
 
 class GenomeSpec:
-    """Genes of a new module of ``n`` neurons on top of ``network`` (thesis 5.3, 6.4)."""
+    """Genes of a new module of ``n`` neurons on top of ``network`` (thesis 5.3, 6.4).
 
-    def __init__(self, network: ModularNetwork, placement: Placement, n: int, n_actuators: int) -> None:
+    ``fixed_sensors``: the first module of a network hears every sensor through
+    connections that are always present (8.2: "the vision sensors are fully
+    connected to the first module"); their weights evolve, their status genes
+    are ignored.  ``hear_sensors``: the module may hear every sensor whatever the
+    placement (8.2: "connections to other modules are determined by the EA").
+    """
+
+    def __init__(
+        self,
+        network: ModularNetwork,
+        placement: Placement,
+        n: int,
+        n_actuators: int,
+        *,
+        fixed_sensors: bool = False,
+        hear_sensors: bool = False,
+    ) -> None:
         if n < 1:
             raise ValueError(f"a module needs at least one neuron, got {n}")
         first = not network.growth_modules
@@ -84,9 +101,18 @@ class GenomeSpec:
         self.permit_in, self.permit_out = placement.masks(
             module_bounds=network.module_bounds(), n_sensors=self.n_sensors, n=n
         )
+        if hear_sensors:
+            self.permit_in[:, : self.n_sensors] = True
         self.in_idx = self.permit_in.nonzero(as_tuple=True)
         self.out_idx = self.permit_out.nonzero(as_tuple=True)
         self.n_in, self.n_out = int(self.in_idx[0].numel()), int(self.out_idx[0].numel())
+        self.fixed = torch.zeros(self.n_in + self.n_out, dtype=torch.bool)  # status genes forced on
+        if fixed_sensors and first:
+            self.fixed[: self.n_in] = self.in_idx[1] < self.n_sensors
+        drives = bool(self.permit_out.any())
+        order = list(network.sweep_order())
+        new = (self.start, self.start + n)
+        self.sweep = tuple([new, *order] if drives else [*order, new])
         self.n_param_genes = len(self.model.params) * n
         if first or placement.outputs_from_new:
             self.outputs = list(range(self.start, self.start + n_actuators))
@@ -161,8 +187,9 @@ class GenomeSpec:
     def _weights(self, pop: Population) -> tuple[torch.Tensor, torch.Tensor]:
         """Effective (status-masked) weights: w_in (P, n, S+start+n), w_out (P, start, n)."""
         p = len(pop)
-        g = pop.real[:, self.n_param_genes :] * pop.status.to(pop.real.dtype)
         dev = pop.real.device
+        status = pop.status | self.fixed.to(dev)
+        g = pop.real[:, self.n_param_genes :] * status.to(pop.real.dtype)
         i_in = [i.to(dev) for i in self.in_idx]
         i_out = [i.to(dev) for i in self.out_idx]
         w_in = pop.real.new_zeros(p, *self.permit_in.shape)
@@ -187,7 +214,7 @@ class GenomeSpec:
         w_s[:, st:, :] = w_in[:, :, :s]
         new = self._split_params(pop.real)
         params = {k: torch.cat([params0[k].to(dev).expand(p, st), new[k]], 1) for k in new}
-        return Candidates(w_s, w_n, params, self.outputs)
+        return Candidates(w_s, w_n, params, self.outputs, self.sweep)
 
     def _frozen_dense(self) -> tuple[torch.Tensor, torch.Tensor, dict[str, torch.Tensor]]:
         """The frozen network's dense view, computed once: it cannot change while this module evolves."""
@@ -201,10 +228,11 @@ class GenomeSpec:
         one = pop.take(torch.tensor([index], device=pop.real.device))
         raw = Population(one.real, torch.ones_like(one.status))
         w_in, w_out = self._weights(raw)
+        status = one.status[0].cpu() | self.fixed
         st_in = torch.zeros(self.permit_in.shape, dtype=torch.bool)
-        st_in[self.in_idx] = one.status[0, : self.n_in].cpu()
+        st_in[self.in_idx] = status[: self.n_in]
         st_out = torch.zeros(self.permit_out.shape, dtype=torch.bool)
-        st_out[self.out_idx] = one.status[0, self.n_in :].cpu()
+        st_out[self.out_idx] = status[self.n_in :]
         params = {k: v[0].cpu() for k, v in self._split_params(one.real).items()}
         return GrowthModule(
             neuron=self.model.name,

@@ -14,6 +14,12 @@ it was (free and rear placement).  Under front placement the outputs move to the
 new module, so no genome is guaranteed to keep the old behaviour; a front module
 whose best is below the network's best is discarded instead of frozen in.
 
+A stage may start a new network (``isolated``, 8.2), load a saved one
+(``source``) or start from copies of its network (``copies``, 7.4); the earlier
+networks of isolated stages are kept as ``parts``, which a later body may be
+built on (``Body.bind``, 8.3).  A body may also change from module to module
+within its stage (``Body.for_module``, 8.2's patterns presented one by one).
+
 The whole loop state is a ``GrowthState`` (network, history, the module being
 evolved with its ES state, counters); together with the generator's state it is
 everything a checkpoint needs, and ``grow_network(resume=...)`` continues from it
@@ -28,10 +34,12 @@ from dataclasses import asdict, dataclass, field
 
 import torch
 
+from torchgrow.bodies.base import Body
 from torchgrow.config import Settings
-from torchgrow.engine import FitnessError, evaluate
+from torchgrow.engine import FitnessError, evaluate, simulate_network
 from torchgrow.es import ESState
 from torchgrow.genome import GenomeSpec, Population
+from torchgrow.io import load_network, network_from_dict, network_to_dict
 from torchgrow.network import ModularNetwork
 
 
@@ -92,6 +100,7 @@ class GrowthState:
     wall_s: float = 0.0
     stage: int = 0
     stages: list[StageRecord] = field(default_factory=list)
+    parts: dict[str, ModularNetwork] = field(default_factory=dict)
 
     def stage_modules(self) -> list[ModuleRecord]:
         """The records of the modules grown in the current stage."""
@@ -107,24 +116,30 @@ CheckpointHook = Callable[[GrowthState, torch.Generator], None]
 ModuleStartHook = Callable[[int, int, int, int], None]
 
 
-def _evaluate(spec: GenomeSpec, pop: Population, settings: Settings, where: str) -> torch.Tensor:
+def _evaluate(spec: GenomeSpec, pop: Population, body: Body, where: str) -> torch.Tensor:
     try:
-        return evaluate(spec, pop, settings.body)
+        return evaluate(spec, pop, body)
     except FitnessError as err:
         raise FitnessError(f"{err} ({where})") from None
 
 
+def _module_body(state: GrowthState, settings: Settings) -> Body:
+    """The body the next module of the stage is evolved on (``Body.for_module``, 8.2)."""
+    return settings.body.for_module(state.best_fitness)
+
+
 def _start_module(
     state: GrowthState, settings: Settings, generator: torch.Generator
-) -> tuple[GenomeSpec, Population, torch.Tensor]:
+) -> tuple[GenomeSpec, Population, torch.Tensor, Body]:
     index = len(state.modules)
     size = settings.growth.size_of(len(state.stage_modules()))
-    spec = _spec(state, settings, size)
+    body = _module_body(state, settings)
+    spec = _spec(state, settings, size, body)
     pop = settings.es.init(spec, generator, torch.device(settings.device))
-    fitness = _evaluate(spec, pop, settings, f"module {index + 1}, generation 0")
+    fitness = _evaluate(spec, pop, body, f"module {index + 1}, generation 0")
     es = settings.es.tell(None, pop, fitness)
     state.current = ModuleProgress(index=index, size=size, es=es, evaluations=len(pop), best=es.best_fitness)
-    return spec, pop, fitness
+    return spec, pop, fitness, body
 
 
 FITNESS_RTOL = 1e-5
@@ -140,14 +155,22 @@ def at_maximum(best: float, max_fitness: float) -> bool:
     return best >= max_fitness - FITNESS_RTOL * max(1.0, abs(max_fitness))
 
 
-def _spec(state: GrowthState, settings: Settings, size: int) -> GenomeSpec:
-    body = settings.body
-    return GenomeSpec(state.network, settings.placement, size, body.n_actuators).with_init(settings.init_ranges)
-
-
-def _module_finished(cur: ModuleProgress, settings: Settings) -> bool:
+def _spec(state: GrowthState, settings: Settings, size: int, body: Body) -> GenomeSpec:
     plan = settings.growth
-    if cur.generations >= plan.generations or at_maximum(cur.es.best_fitness, settings.body.max_fitness):
+    spec = GenomeSpec(
+        state.network,
+        settings.placement,
+        size,
+        body.n_actuators,
+        fixed_sensors=plan.full_sensors,
+        hear_sensors=plan.hear_sensors,
+    )
+    return spec.with_init(settings.init_ranges)
+
+
+def _module_finished(cur: ModuleProgress, settings: Settings, body: Body) -> bool:
+    plan = settings.growth
+    if cur.generations >= plan.generations or at_maximum(cur.es.best_fitness, body.max_fitness):
         return True
     return plan.module_patience is not None and cur.stale >= plan.module_patience
 
@@ -194,6 +217,48 @@ def _finish_stage(state: GrowthState, settings: Settings) -> StageRecord:
     return record
 
 
+def _enter_stage(state: GrowthState, settings: Settings, k: int) -> None:
+    """Set up stage ``k``'s network before its first module (8.2, 8.3, 7.4).
+
+    An isolated stage keeps the network so far as a part (under the name of the
+    last stage it grew in) and starts a new one; a body built on parts is bound
+    to them; a ``source`` file is loaded as the starting network; ``copies``
+    pastes the starting network that many times in all.  A network that starts a
+    stage ready-made (loaded or copied) is scored on the stage's body first, so
+    the stage ends at once if it already masters it.
+    """
+    if not settings.stages:
+        return
+    st = settings.stages[k]
+    if k and st.isolated:
+        state.parts[settings.stages[k - 1].name] = state.network
+    if st.body.parts:
+        st.body.bind(state.parts)
+    if k and st.isolated:
+        state.network = ModularNetwork(neuron=settings.neuron.name, n_sensors=st.body.n_sensors)
+    if st.source is not None:
+        if state.network.growth_modules:
+            raise ValueError(f"stage {st.name!r} loads {st.source} but its network already has modules")
+        loaded, _ = load_network(st.source)
+        if loaded.neuron != settings.neuron.name:
+            raise ValueError(f"{st.source}: a {loaded.neuron!r} network, the run grows {settings.neuron.name!r}")
+        state.network = loaded
+    if st.copies > 1:
+        template = network_from_dict(network_to_dict(state.network), source=f"stage {st.name}")
+        outputs = list(state.network.outputs)
+        for _ in range(st.copies - 1):
+            outputs += state.network.paste(template)
+        state.network.outputs = outputs
+    if st.source is not None or st.copies > 1:
+        net = state.network
+        if net.n_sensors != st.body.n_sensors or len(net.outputs) != st.body.n_actuators:
+            raise ValueError(
+                f"stage {st.name!r}: its starting network has {net.n_sensors} sensors and {len(net.outputs)} "
+                f"outputs, the body {st.body.name!r} {st.body.n_sensors} sensors and {st.body.n_actuators} actuators"
+            )
+        state.best_fitness = float(simulate_network(net, st.body, device=settings.device).fitness[0])
+
+
 def grow_network(
     settings: Settings,
     *,
@@ -224,14 +289,18 @@ def grow_network(
     if resume is not None:
         state, rng = resume
         generator.set_state(rng)
+        if settings.stages and settings.stages[state.stage].body.parts:
+            settings.stages[state.stage].body.bind(state.parts)
     else:
         net = network or ModularNetwork(neuron=settings.neuron.name, n_sensors=settings.body.n_sensors)
         state = GrowthState(network=net, max_fitness=settings.body.max_fitness)  # stage 0's body
+        _enter_stage(state, settings, 0)
         if on_checkpoint:  # a run killed at any point after this can be resumed
             on_checkpoint(state, generator)
     step = state.generations + (state.current.generations + 1 if state.current else 0)
     stage = staged(state.stage)
-    spec = _spec(state, stage, state.current.size) if state.current else None
+    body = _module_body(state, stage)
+    spec = _spec(state, stage, state.current.size, body) if state.current else None
     if state.current is not None and on_module_start:  # resumed inside a module
         cur = state.current
         on_module_start(cur.index + 1, cur.size, stage.growth.generations, state.stage)
@@ -245,6 +314,7 @@ def grow_network(
                     state.stage += 1
                     state.best_fitness, state.no_gain = -float("inf"), 0
                     state.max_fitness = settings.stages[state.stage].body.max_fitness
+                    _enter_stage(state, settings, state.stage)
                 else:
                     state.done = True
                 if on_checkpoint:
@@ -253,9 +323,9 @@ def grow_network(
             if on_module_start:
                 nxt = stage.growth.size_of(len(state.stage_modules()))
                 on_module_start(len(state.modules) + 1, nxt, stage.growth.generations, state.stage)
-            spec, pop, fitness = _start_module(state, stage, generator)
+            spec, pop, fitness, body = _start_module(state, stage, generator)
             evals = len(pop)
-        elif _module_finished(state.current, stage):
+        elif _module_finished(state.current, stage, body):
             assert spec is not None
             record = _finish_module(state, spec)
             if on_module:
@@ -268,7 +338,7 @@ def grow_network(
             cur = state.current
             children = settings.es.ask(cur.es, spec, generator)
             where = f"module {cur.index + 1}, generation {cur.generations + 1}"
-            fitness = _evaluate(spec, children, stage, where)
+            fitness = _evaluate(spec, children, body, where)
             cur.es = settings.es.tell(cur.es, children, fitness)
             cur.generations += 1
             cur.evaluations += len(children)
@@ -284,7 +354,7 @@ def grow_network(
             on_generation(step, cur.generations, cur.es, fitness, evals / max(elapsed, 1e-9))
         step += 1
         mid = checkpoint_every and cur.generations and cur.generations % checkpoint_every == 0
-        if on_checkpoint and mid and not _module_finished(cur, stage):
+        if on_checkpoint and mid and not _module_finished(cur, stage, body):
             on_checkpoint(state, generator)
     return state
 

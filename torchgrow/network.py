@@ -5,7 +5,12 @@ number from 0).  Sensors are the network's inputs; ``outputs[a]`` is the neuron
 that drives actuator ``a``.  Simulation uses the dense view: ``W_s`` (N, S) from
 sensors and ``W_n`` (N, N) from neurons, where ``W[i, j]`` is the weight from
 source ``j`` into neuron ``i``.  All neurons update synchronously: the input at
-step k is the sensors at k and every neuron's output at k - 1.
+step k is the sensors at k and every neuron's output at k - 1 (a body that
+sweeps updates the modules one after another instead, see ``sweep_order``).
+
+``paste`` reuses a network as a frozen sub-unit (7.4, "copy and paste"): its
+modules are appended as copies with the same frozen parameters, each copy with
+neurons (so state) of its own, hearing the same sensors.
 """
 
 from __future__ import annotations
@@ -73,6 +78,63 @@ class ModularNetwork(nn.Module):
         if bad:
             raise ValueError(f"output neurons {bad} do not exist (network has {self.n_neurons})")
         return module
+
+    def sweep_order(self) -> tuple[tuple[int, int], ...]:
+        """Module neuron ranges in the order a sweep updates them within a step (thesis 8.2).
+
+        Signals flow from a module that may drive earlier neurons (free and rear
+        placement, 6.4) into them, so it is updated before every earlier module;
+        a module that drives none (a network's first module, front placement)
+        hears the modules before it, so it is updated after them.
+        """
+        order: list[tuple[int, int]] = []
+        for m in self.growth_modules:
+            if bool(m.permit_out.any()):
+                order.insert(0, (m.start, m.end))
+            else:
+                order.append((m.start, m.end))
+        return tuple(order)
+
+    def paste(self, source: ModularNetwork) -> list[int]:
+        """Append a frozen copy of ``source``'s modules (thesis 7.4); return the copy's output neurons.
+
+        The copy's parameters and connections are those of ``source``, shifted to
+        the copy's own neurons, so the copy keeps its own state; it hears the
+        network's first ``source.n_sensors`` sensors and nothing else.
+        """
+        if source.neuron != self.neuron:
+            raise ValueError(f"cannot paste a {source.neuron!r} network into a {self.neuron!r} network")
+        if source.n_sensors > self.n_sensors:
+            raise ValueError(f"the pasted network hears {source.n_sensors} sensors, this network has {self.n_sensors}")
+        offset = self.n_neurons
+        for m in list(source.growth_modules):
+            ms, start, n = m.n_sensors, offset + m.start, m.size
+
+            def widen(block: torch.Tensor, ms: int = ms, start: int = start, n: int = n) -> torch.Tensor:
+                out = block.new_zeros(n, ms + start + n)
+                out[:, :ms] = block[:, :ms]
+                out[:, ms + offset :] = block[:, ms:]
+                return out
+
+            def lift(block: torch.Tensor, start: int = start, n: int = n) -> torch.Tensor:
+                out = block.new_zeros(start, n)
+                out[offset:] = block
+                return out
+
+            copy = GrowthModule(
+                neuron=m.neuron,
+                start=start,
+                n_sensors=ms,
+                params=m.params(),
+                w_in=widen(m.w_in.detach()),
+                status_in=widen(m.status_in),
+                permit_in=widen(m.permit_in),
+                w_out=lift(m.w_out.detach()),
+                status_out=lift(m.status_out),
+                permit_out=lift(m.permit_out),
+            )
+            self.add_module(copy.freeze())
+        return [o + offset for o in source.outputs]
 
     def dense(self) -> tuple[torch.Tensor, torch.Tensor, dict[str, torch.Tensor]]:
         """``(W_s (N, S), W_n (N, N), params)``: the whole network as dense tensors."""

@@ -12,7 +12,15 @@ from dataclasses import dataclass
 
 @dataclass(frozen=True)
 class GrowthPlan:
-    """The module plan and stopping rules of the growth loop (thesis 5.6, 6.5)."""
+    """The module plan and stopping rules of the growth loop (thesis 5.6, 6.5).
+
+    ``full_sensors``: the first module of a network hears every sensor through
+    connections that are always present, only their weights evolve (8.2).
+    ``hear_sensors``: every later module may hear the sensors too, whatever the
+    placement (8.2: "connections to other modules are determined by the EA");
+    by default only ``free`` placement lets a later module hear them.
+    ``max_modules: 0`` grows nothing (a stage that only loads or pastes a network).
+    """
 
     module_sizes: tuple[int, ...] = (2, 2, 3)
     max_modules: int | None = None
@@ -20,6 +28,8 @@ class GrowthPlan:
     generations: int = 50
     patience: int = 2
     module_patience: int | None = None
+    full_sensors: bool = False
+    hear_sensors: bool = False
 
     def size_of(self, index: int) -> int:
         """Neurons in module ``index`` (0-based): the planned size, else ``default_size``."""

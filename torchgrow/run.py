@@ -1,7 +1,8 @@
 """A whole growth run from a composed config: validate, grow, log, save (thesis 5.6, appendix E).
 
 The run directory receives ``summary.json``, ``network.json`` (the network file,
-see ``torchgrow.io``), ``legs.png`` (the final network's leg positions, drawn like
+see ``torchgrow.io``), ``parts/<stage>.json`` (the networks of earlier isolated
+stages, 8.2), ``legs.png`` (the final network's leg positions, drawn like
 the thesis' figures), ``fitness.png`` (best fitness after each module) and the
 TensorBoard events under ``tb/``.  Nothing in an existing run's directory is ever
 overwritten: a directory that already holds results is refused.
@@ -33,6 +34,8 @@ from torchgrow.progress import Progress
 def _legs(settings: Settings, network: ModularNetwork, title: str):
     sim = simulate_network(network, settings.body, device=settings.device)
     body = settings.body
+    if callable(getattr(body, "figure", None)):  # a body with its own figure (vision patterns, 8.2)
+        return sim, body.figure(sim.positions[:, 0], title=title)
     contact = getattr(getattr(body, "actuator", None), "contact", None)
     full = getattr(getattr(body, "actuator", None), "positions", None)
     return sim, leg_trace_figure(sim.positions[:, 0], contact=contact, full_range=full, title=title)
@@ -175,6 +178,12 @@ def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO
         meta={"seed": settings.seed, "fitness": float(sim.fitness[0])},
     )
     atomic_write_text(network_file, network_text)
+    parts = {}
+    for name, part in result.parts.items():  # the networks of earlier isolated stages (8.2, 8.3)
+        path = run_dir / "parts" / f"{_file_name(name)}.json"
+        path.parent.mkdir(exist_ok=True)
+        atomic_write_text(path, network_to_json(part, meta={"seed": settings.seed, "stage": name}))
+        parts[name] = path.relative_to(run_dir).as_posix()
     summary = {
         "best_fitness": result.best_fitness,
         "max_fitness": result.max_fitness,
@@ -193,6 +202,7 @@ def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO
         "neuron": settings.neuron.name,
         "placement": settings.placement.name,
         "network_file": network_file.name,
+        "parts": parts,
         "stages": [{k: v for k, v in asdict(st).items() if k != "wall_s"} for st in result.stages],
     }
     atomic_write_text(run_dir / "summary.json", json.dumps(summary, indent=1) + "\n")
@@ -207,6 +217,11 @@ def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO
     return summary
 
 
+def _file_name(name: str) -> str:
+    """A stage name as a file name (letters, digits, '-', '_'; anything else becomes '_')."""
+    return "".join(c if c.isalnum() or c in "-_" else "_" for c in name) or "part"
+
+
 def _settings_of(body: Any) -> dict[str, Any]:
     """Keyword arguments that rebuild ``body`` with ``make_body(name, **settings)``."""
     settings = getattr(body, "settings", None)
@@ -215,7 +230,7 @@ def _settings_of(body: Any) -> dict[str, Any]:
 
 def run_dir_is_fresh(path: Path) -> bool:
     """Whether ``path`` holds no earlier run (results or checkpoints): nothing is ever overwritten."""
-    taken = ("summary.json", "network.json", "checkpoints", "tb")
+    taken = ("summary.json", "network.json", "checkpoints", "tb", "parts")
     return not any((path / name).exists() for name in taken)
 
 

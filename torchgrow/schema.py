@@ -4,7 +4,7 @@ Hydra merges each YAML option onto its schema, so an unknown key or a value of
 the wrong type fails at composition, before any work, with Hydra's message
 naming the key and the value.  Ranges and cross-field rules (alpha < 1, more
 children than zero, ...) are checked next by ``torchgrow.config.validate``.
-The schemas live in the ConfigStore group ``schema/`` (``schema/body/legged``,
+The schemas live in the ConfigStore group ``schema/`` (``schema/body/legged``, ``schema/body/vision``,
 ``schema/neuron/{sadm,mmm,mp}``, ``schema/placement/placement``, ``schema/es/es``),
 so they do not show up as options of the groups they check; each YAML option
 names its schema in its defaults list (``- /schema/body/biped@_here_``), and
@@ -37,6 +37,16 @@ class LeggedSchema:
     dof: int = 1
     steps: int = 500
     max_fitness: Optional[float] = None  # noqa: UP045
+
+
+@dataclass
+class VisionSchema:
+    """``body=vision``: the pixel grid, its patterns and how they are presented (8.2)."""
+
+    name: str = "vision"
+    grid: int = 1
+    present: str = "gradual"
+    patterns: Optional[List[Any]] = None  # noqa: UP006, UP045 -- null: the built-in set of the grid
 
 
 def neuron_schema(model: NeuronModel) -> type:
@@ -103,6 +113,7 @@ def register() -> None:
     cs = ConfigStore.instance()
     cs.store(name="torchgrow_schema", node=TorchgrowSchema)
     cs.store(group="schema/body", name="legged", node=LeggedSchema)
+    cs.store(group="schema/body", name="vision", node=VisionSchema)
     for model in NEURONS.values():
         cs.store(group="schema/neuron", name=model.name, node=neuron_schema(model))
     cs.store(group="schema/placement", name="placement", node=PlacementSchema)

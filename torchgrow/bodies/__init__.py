@@ -16,8 +16,14 @@ from torchgrow.bodies.legged import (
     gait_max_fitness,
     walk_max_fitness,
 )
+from torchgrow.bodies.vision import PATTERNS, VisionBody
 
-BODIES: dict[str, Callable[..., Body]] = {"biped": Biped, "quadruped": Quadruped, "legged": LeggedBody}
+BODIES: dict[str, Callable[..., Body]] = {
+    "biped": Biped,
+    "quadruped": Quadruped,
+    "legged": LeggedBody,
+    "vision": VisionBody,
+}
 
 
 def make_body(name: str, **settings: Any) -> Body:
@@ -35,8 +41,10 @@ __all__ = [
     "Biped",
     "Body",
     "LeggedBody",
+    "PATTERNS",
     "Quadruped",
     "Rollout",
+    "VisionBody",
     "gait_max_fitness",
     "make_body",
     "walk_max_fitness",

@@ -12,19 +12,39 @@ of actuator commands at once:
 * ``max_fitness``: the largest fitness the body allows over ``steps`` steps.
 
 Every tensor is batch first after the time dimension; P copies are independent.
+
+Two optional traits, both off for the legged bodies:
+
+* ``n_patterns`` K > 0: every candidate is evaluated on K input patterns, each an
+  independent evaluation with fresh state (8.2's visual patterns, 7.5's switch
+  positions).  The patterns are one more batch dimension: sensors are
+  (T, P, K, n_sensors), commands (T, P, K, n_actuators).
+* ``sweep``: within a time step the modules are updated one after another in the
+  order signals flow (``ModularNetwork.sweep_order``), each hearing the current
+  output of the modules updated before it, instead of all neurons at once.  A
+  1-step evaluation (8.2) needs it: synchronously, only the module that hears
+  the sensors could reach the outputs within the step.
+
+A body may also change with the growth of a stage (``for_module``: 8.2's patterns
+are presented one more per module) or be built on the networks of earlier
+stages (``parts`` and ``bind``: 8.3's integration).
 """
 
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
+from typing import Any
 
 import torch
 
 
 @dataclass(frozen=True)
 class Rollout:
-    """What a body made of a command sequence: fitness (P,) and joint positions (T, P, J)."""
+    """What a body made of a command sequence: fitness (P,) and joint positions (T, P, J).
+
+    A body with patterns may give positions with the pattern dimension, (T, P, K, J).
+    """
 
     fitness: torch.Tensor
     positions: torch.Tensor
@@ -37,6 +57,9 @@ class Body(ABC):
     n_actuators: int = 0
     n_sensors: int = 0
     steps: int = 500
+    n_patterns: int = 0
+    sweep: bool = False
+    parts: tuple[str, ...] = ()
 
     def sensor_inputs(self, batch: int, *, device: torch.device, dtype: torch.dtype) -> torch.Tensor | None:
         """Sensor values (T, P, n_sensors) over the evaluation, or None without sensors."""
@@ -50,6 +73,22 @@ class Body(ABC):
     @abstractmethod
     def max_fitness(self) -> float:
         """The theoretical maximum fitness over ``steps`` steps."""
+
+    def for_module(self, best: float) -> Body:
+        """The body the next module of a stage is evolved on, given the stage's best fitness so far.
+
+        The default is the body itself; a body whose task grows with the network
+        (8.2: one more visual pattern per module) returns a reduced copy.
+        """
+        return self
+
+    def bind(self, parts: dict[str, Any]) -> None:
+        """Build the body on the networks of earlier stages (``parts``: stage name -> network), 8.3.
+
+        Called when the body's stage starts, for a body that names ``parts``.
+        """
+        if self.parts:
+            raise NotImplementedError(f"body {self.name!r} names parts {list(self.parts)} but cannot bind them")
 
     def describe(self) -> dict:
         """A JSON-able description of the body (for summaries and network files)."""

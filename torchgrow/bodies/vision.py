@@ -1,0 +1,242 @@
+"""The vision body: a pixel grid that deconstrains 1x1 -> 3x3 -> 5x5 (thesis 8.2, Figs. 8-1, 8-2, appendix E).
+
+The grid has 25 pixels; stage 1 uses its centre pixel, stage 2 the centre 3x3
+block, stage 3 all 5x5 (appendix E: "the centre grid is selected for single
+patterns").  A pixel is ON (black, an object) = +1 or OFF (white) = -1.  The
+sensors are numbered from the centre outwards -- centre, the ring of 8, the ring
+of 16, row by row within a ring -- so a grid's sensors are the first ``grid**2``
+and a smaller grid's network reads the same pixels inside a larger one.
+
+Each stage has a set of input patterns, each with a target *leg pattern* on the
+4 output neurons, one per leg of a quadruped (front left, front right, rear
+left, rear right): 1 = the leg fires (it pushes back, driving the body forward,
+5.4), 0 = it does not (it drives the body backward).  The leg patterns:
+
+* ``walk`` / ``go forward`` 1111: every leg drives forward;
+* ``retreat`` 0000: every leg drives backward (flight);
+* ``go left`` 0101: the right legs forward, the left legs back (a turn on the spot);
+* ``go right`` 1010.
+
+The thesis' pattern figures (8-2, 8-4, 8-8, 8-9) are not in its text; the sets
+below follow 8.2's description -- "simple fight or flight responses" on one
+pixel, a toad's orienting responses (Ewert) on 3x3, "the identification of
+obstacles in the field of view" on 5x5 -- and keep 8.2's named responses in
+8.2's order (retreat then walk; go right, go left, go forward, ...).  ``#`` is ON:
+
+stage 1, 1x1 (retreat, walk)::
+
+    retreat  #    a dark shape fills the view: flee        0000
+    walk     .    nothing in view: walk on                 1111
+
+stage 2, 3x3 (prey orienting and a threat, as in a toad's worm/antiworm tests)::
+
+    go right    ..#/..#/..#  something on the right: turn to it    1010
+    go left     #../#../#..  something on the left                 0101
+    go forward  .../###/...  a worm (horizontal bar) ahead: approach 1111
+    retreat     .#./.#./.#.  an antiworm (vertical bar) ahead: flee  0000
+
+stage 3, 5x5 (obstacles against prey: the same side asks opposite turns)::
+
+    walk            empty field                               1111
+    avoid left      an obstacle filling the left two columns  1010 (go right)
+    avoid right     an obstacle filling the right two columns 0101 (go left)
+    wall ahead      a wall across the middle three rows       0000 (retreat)
+    prey left       a small worm at the left of the middle row  0101 (go left)
+    prey right      a small worm at the right of the middle row 1010 (go right)
+
+Evaluation (8.2): "the duration for all the vision experiments is 1 timestep".
+Every pattern is one independent 1-step evaluation with fresh state, and the
+patterns are one more batch dimension (``n_patterns``).  Within the step the
+modules are swept in the order signals flow (``sweep``), so that a module added
+after the output module still reaches the outputs, as 8.2's second module does.
+Score: 10 for every pattern whose whole leg pattern is right (8.2: "a score of
+10 for successfully producing the correct output pattern"); maximum 10 per
+pattern.
+
+Patterns are introduced one per module (8.2: module 1 was "trained to produce
+the initial leg pattern (retreat)", then "a new module was added ... to train
+both the patterns"): with ``present: gradual`` the next module of a stage is
+evolved on one pattern more than the network has mastered so far
+(``for_module``); ``present: all`` shows every pattern to every module.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import torch
+
+from torchgrow.bodies.base import Body, Rollout
+
+GRID = 5
+LEGS = ("FL", "FR", "RL", "RR")
+LEG_PATTERNS = {"walk": "1111", "go forward": "1111", "retreat": "0000", "go left": "0101", "go right": "1010"}
+SCORE = 10.0
+
+
+@dataclass(frozen=True)
+class Pattern:
+    """One input pattern: its name, pixel rows (``#`` ON, ``.`` OFF) and the target leg pattern."""
+
+    name: str
+    pixels: tuple[str, ...]
+    legs: str
+
+    def __post_init__(self) -> None:
+        g = len(self.pixels)
+        if g not in (1, 3, 5) or any(len(row) != g for row in self.pixels):
+            raise ValueError(f"pattern {self.name!r}: pixels {list(self.pixels)} must be a 1x1, 3x3 or 5x5 grid")
+        if set("".join(self.pixels)) - {"#", "."}:
+            raise ValueError(f"pattern {self.name!r}: pixels use '#' (ON) and '.' (OFF), got {list(self.pixels)}")
+        if len(self.legs) != len(LEGS) or set(self.legs) - {"0", "1"}:
+            raise ValueError(f"pattern {self.name!r}: legs={self.legs!r}, expected 4 digits 0/1 (FL FR RL RR)")
+
+
+def _p(name: str, rows: str, response: str) -> Pattern:
+    return Pattern(name, tuple(rows.split("/")), LEG_PATTERNS[response])
+
+
+PATTERNS: dict[int, tuple[Pattern, ...]] = {
+    1: (_p("retreat", "#", "retreat"), _p("walk", ".", "walk")),
+    3: (
+        _p("go right", "..#/..#/..#", "go right"),
+        _p("go left", "#../#../#..", "go left"),
+        _p("go forward", ".../###/...", "go forward"),
+        _p("retreat", ".#./.#./.#.", "retreat"),
+    ),
+    5: (
+        _p("walk", "...../...../...../...../.....", "walk"),
+        _p("avoid left", "##.../##.../##.../##.../##...", "go right"),
+        _p("avoid right", "...##/...##/...##/...##/...##", "go left"),
+        _p("wall ahead", "...../#####/#####/#####/.....", "retreat"),
+        _p("prey left", "...../...../##.../...../.....", "go left"),
+        _p("prey right", "...../...../...##/...../.....", "go right"),
+    ),
+}
+
+
+def sensor_order(grid: int = GRID) -> list[tuple[int, int]]:
+    """(row, col) of each sensor of the full grid, centre outwards (ring, then row by row)."""
+    c = grid // 2
+    cells = [(r, q) for r in range(grid) for q in range(grid)]
+    return sorted(cells, key=lambda rc: (max(abs(rc[0] - c), abs(rc[1] - c)), rc[0], rc[1]))
+
+
+def pixel_values(pattern: Pattern) -> list[float]:
+    """The pattern's sensor values, +1 ON / -1 OFF, in sensor order (its grid centred in the 5x5)."""
+    g = len(pattern.pixels)
+    off = (GRID - g) // 2
+    out = []
+    for r, q in sensor_order()[: g * g]:
+        out.append(1.0 if pattern.pixels[r - off][q - off] == "#" else -1.0)
+    return out
+
+
+def _parse(patterns: Any, grid: int) -> tuple[Pattern, ...]:
+    if patterns is None:
+        return PATTERNS[grid]
+    if not isinstance(patterns, (list, tuple)) or not patterns:
+        raise ValueError(f"patterns={patterns!r}: expected a non-empty list of {{name, pixels, legs}}")
+    out = []
+    for k, entry in enumerate(patterns):
+        if isinstance(entry, Pattern):
+            out.append(entry)
+            continue
+        if not isinstance(entry, dict) or set(entry) != {"name", "pixels", "legs"}:
+            raise ValueError(f"patterns[{k}]={entry!r}: expected a mapping with name, pixels and legs")
+        legs = LEG_PATTERNS.get(str(entry["legs"]), str(entry["legs"]))
+        out.append(Pattern(str(entry["name"]), tuple(entry["pixels"]), legs))
+    bad = [p.name for p in out if len(p.pixels) != grid]
+    if bad:
+        raise ValueError(f"patterns {bad} are not {grid}x{grid} grids (grid={grid})")
+    return tuple(out)
+
+
+class VisionBody(Body):
+    """A pixel grid and its patterns, each to be answered by a leg pattern in 1 step (thesis 8.2)."""
+
+    name = "vision"
+    n_actuators = len(LEGS)
+    steps = 1
+    sweep = True
+
+    def __init__(
+        self,
+        *,
+        grid: int = 1,
+        present: str = "gradual",
+        patterns: list[dict[str, Any]] | None = None,
+        shown: int | None = None,
+    ) -> None:
+        if grid not in PATTERNS:
+            raise ValueError(f"grid={grid}: expected 1, 3 or 5 (the 1x1, 3x3 and 5x5 sensor blocks of 8.2)")
+        if present not in ("gradual", "all"):
+            raise ValueError(f"present={present!r}: expected 'gradual' (one pattern more per module) or 'all'")
+        self.grid, self.present = grid, present
+        self.custom = patterns is not None
+        self.patterns = _parse(patterns, grid)
+        k = len(self.patterns)
+        if shown is not None and not 1 <= shown <= k:
+            raise ValueError(f"shown={shown}: expected 1..{k} (the stage has {k} patterns)")
+        self.shown = k if shown is None else shown
+        self.n_sensors = grid * grid
+        self.n_patterns = self.shown
+        shown_patterns = self.patterns[: self.shown]
+        self._pixels = torch.tensor([pixel_values(p) for p in shown_patterns])  # (K, S)
+        self._targets = torch.tensor([[c == "1" for c in p.legs] for p in shown_patterns])  # (K, 4)
+
+    def for_module(self, best: float) -> VisionBody:
+        """The next module sees one pattern more than the network has mastered (8.2), with ``present: gradual``."""
+        if self.present == "all":
+            return self
+        mastered = 0 if best == -float("inf") else int(round(best / SCORE))
+        shown = min(len(self.patterns), mastered + 1)
+        if shown == self.shown:
+            return self
+        return VisionBody(grid=self.grid, present=self.present, patterns=list(self.patterns), shown=shown)
+
+    def sensor_inputs(self, batch: int, *, device: torch.device, dtype: torch.dtype) -> torch.Tensor:
+        """The shown patterns' pixels, (1, P, K, grid**2): +1 ON, -1 OFF."""
+        return self._pixels.to(device=device, dtype=dtype).expand(1, batch, -1, -1)
+
+    def rollout(self, fire: torch.Tensor) -> Rollout:
+        """Score 10 per pattern whose whole leg pattern is right (8.2); positions are the leg outputs (1, P, K, 4)."""
+        correct = (fire[0] == self._targets.to(fire.device)).all(-1)  # (P, K)
+        return Rollout(SCORE * correct.sum(-1).to(torch.float32), fire.to(torch.float32))
+
+    @property
+    def max_fitness(self) -> float:
+        """10 per shown pattern."""
+        return SCORE * self.shown
+
+    def targets(self) -> torch.Tensor:
+        """The shown patterns' target leg patterns, (K, 4) bool."""
+        return self._targets.clone()
+
+    def describe(self) -> dict:
+        """Grid, patterns (name, pixels, legs) and how they are presented."""
+        return {
+            **super().describe(),
+            "grid": self.grid,
+            "present": self.present,
+            "shown": self.shown,
+            "legs": list(LEGS),
+            "patterns": [{"name": p.name, "pixels": list(p.pixels), "legs": p.legs} for p in self.patterns],
+        }
+
+    def settings(self) -> dict:
+        """The keyword arguments that rebuild this body (every pattern shown)."""
+        out: dict[str, Any] = {"grid": self.grid, "present": self.present}
+        if self.custom:
+            out["patterns"] = [{"name": p.name, "pixels": list(p.pixels), "legs": p.legs} for p in self.patterns]
+        return out
+
+    def figure(self, positions: torch.Tensor, title: str = ""):
+        """Each pattern beside the leg pattern produced and the target (Figs. 8-4, 8-8, 8-9).
+
+        ``positions`` is one network's rollout positions, (1, K, 4).
+        """
+        from torchgrow.figures import vision_figure
+
+        return vision_figure(self, positions[0] > 0.5, title=title)
