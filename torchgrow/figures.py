@@ -220,6 +220,42 @@ def sweep_figure(
     return fig
 
 
+def gait_panels_figure(
+    positions: torch.Tensor,
+    names: Sequence[str],
+    *,
+    contact: tuple[int, int] | None = None,
+    full_range: int | None = None,
+    legs: Sequence[str] = (),
+    title: str = "",
+) -> Figure:
+    """Leg positions against time, one panel per input pattern (the gaits of Fig. 7-12, 8-12).
+
+    ``positions`` is (T, K, J) for one network: K patterns (switch positions), J legs.
+    """
+    pos = positions.detach().cpu().float()
+    steps, k, joints = pos.shape
+    fig, axes = plt.subplots(k, 1, figsize=(8, 2.4 * k + 0.4), dpi=100, sharex=True, squeeze=False)
+    t = torch.arange(1, steps + 1)
+    labels = [f"{leg} leg" for leg in legs] if len(legs) == joints else [f"leg {j + 1}" for j in range(joints)]
+    for i in range(k):
+        ax = axes[i][0]
+        if contact is not None:
+            ax.axhspan(contact[0], contact[1], color="tab:green", alpha=0.12, label="ground contact")
+        for j in range(joints):
+            ax.plot(t, pos[:, i, j], lw=1.2, label=labels[j])
+        if full_range is not None:
+            ax.set_ylim(-2, full_range + 2)
+        ax.set_xlim(0, steps)
+        ax.set_ylabel("leg position")
+        ax.set_title(names[i], fontsize=9)
+        ax.legend(loc="upper right", fontsize=7, ncol=joints + 1)
+    axes[-1][0].set_xlabel("time step")
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
 def vision_figure(body: object, fired: torch.Tensor, *, title: str = "") -> Figure:
     """Each visual pattern beside the leg pattern the network produced and the target (thesis Figs. 8-4, 8-8, 8-9).
 

@@ -4,7 +4,8 @@ Hydra merges each YAML option onto its schema, so an unknown key or a value of
 the wrong type fails at composition, before any work, with Hydra's message
 naming the key and the value.  Ranges and cross-field rules (alpha < 1, more
 children than zero, ...) are checked next by ``torchgrow.config.validate``.
-The schemas live in the ConfigStore group ``schema/`` (``schema/body/legged``, ``schema/body/vision``,
+The schemas live in the ConfigStore group ``schema/`` (``schema/body/legged``,
+``schema/body/vision``, ``schema/body/dual_gait``,
 ``schema/neuron/{sadm,mmm,mp}``, ``schema/placement/placement``, ``schema/es/es``),
 so they do not show up as options of the groups they check; each YAML option
 names its schema in its defaults list (``- /schema/body/biped@_here_``), and
@@ -47,6 +48,19 @@ class VisionSchema:
     grid: int = 1
     present: str = "gradual"
     patterns: Optional[List[Any]] = None  # noqa: UP006, UP045 -- null: the built-in set of the grid
+
+
+@dataclass
+class DualGaitSchema:
+    """``body=dual_gait``: legs that walk or jump as a switch input says (7.5)."""
+
+    name: str = "dual_gait"
+    legs: Any = 2
+    gaits: List[str] = field(default_factory=lambda: ["walk", "jump"])  # noqa: UP006
+    actuator: int = 180
+    range: int = 1
+    dof: int = 1
+    steps: int = 500
 
 
 def neuron_schema(model: NeuronModel) -> type:
@@ -114,6 +128,7 @@ def register() -> None:
     cs.store(name="torchgrow_schema", node=TorchgrowSchema)
     cs.store(group="schema/body", name="legged", node=LeggedSchema)
     cs.store(group="schema/body", name="vision", node=VisionSchema)
+    cs.store(group="schema/body", name="dual_gait", node=DualGaitSchema)
     for model in NEURONS.values():
         cs.store(group="schema/neuron", name=model.name, node=neuron_schema(model))
     cs.store(group="schema/placement", name="placement", node=PlacementSchema)

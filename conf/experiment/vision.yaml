@@ -25,4 +25,4 @@ stages:
   - name: 5x5
     isolated: true
     body: {grid: 5}
-    growth: {module_sizes: [4, 4, 4, 4, 4, 4], max_modules: 10}
+    growth: {module_sizes: [4, 4, 4, 4, 4, 4], max_modules: 12, patience: 5}

@@ -6,6 +6,7 @@ from collections.abc import Callable
 from typing import Any
 
 from torchgrow.bodies.base import Body, Rollout
+from torchgrow.bodies.dual import DualGaitBody
 from torchgrow.bodies.legged import (
     ACTUATORS,
     GAITS,
@@ -23,6 +24,7 @@ BODIES: dict[str, Callable[..., Body]] = {
     "quadruped": Quadruped,
     "legged": LeggedBody,
     "vision": VisionBody,
+    "dual_gait": DualGaitBody,
 }
 
 
@@ -40,6 +42,7 @@ __all__ = [
     "Actuator",
     "Biped",
     "Body",
+    "DualGaitBody",
     "LeggedBody",
     "PATTERNS",
     "Quadruped",

@@ -1,0 +1,121 @@
+"""The dual-gait body: one network, several gaits, chosen by a switch input (thesis 7.5, Figs. 7-11, 7-12).
+
+7.5 evolves "a network which was capable of producing several gaits and
+switching between them" on a biped: walking and jumping.  Here the switch is a
+sensor the network hears: each gait is one input pattern (``n_patterns``), an
+independent evaluation of ``steps`` steps with fresh state in which the switch
+holds that gait's value -- for two gaits one sensor, +1 for the first gait
+(walk) and -1 for the second (jump); for more gaits one sensor per gait, +1 on
+the chosen one and -1 on the others.  Each evaluation is scored by the
+``LeggedBody`` of its gait (the same legs, actuators and fitness rule), and the
+fitness is the sum: the biped's walk (454) plus its jump (272) = 726 in range 1.
+
+The thesis relays two walk neurons and two jump neurons to the actuators by a
+switch outside the network ("the neurons are not directly connected to the
+actuator"); here the network itself must produce the chosen gait on the
+body's actuators, so the switching is the network's work.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import torch
+
+from torchgrow.bodies.base import Body, Rollout
+from torchgrow.bodies.legged import LeggedBody
+
+
+class DualGaitBody(Body):
+    """Legs that must walk or jump as a switch input says (thesis 7.5)."""
+
+    name = "dual_gait"
+
+    def __init__(
+        self,
+        *,
+        legs: list[str] | int = 2,
+        gaits: list[str] | tuple[str, ...] = ("walk", "jump"),
+        actuator: int = 180,
+        range: int = 1,  # noqa: A002 -- the thesis' word
+        dof: int = 1,
+        steps: int = 500,
+    ) -> None:
+        gaits = [str(g) for g in gaits]
+        if len(gaits) < 2 or len(set(gaits)) != len(gaits):
+            raise ValueError(f"gaits={gaits}: expected two or more distinct gaits to switch between")
+        self.gaits = tuple(gaits)
+        self.bodies = [
+            LeggedBody(legs=legs, gait=g, actuator=actuator, range=range, dof=dof, steps=steps) for g in gaits
+        ]
+        first = self.bodies[0]
+        self.legs, self.actuator, self.range, self.dof, self.steps = first.legs, first.actuator, range, dof, steps
+        self.actuator_name = actuator
+        self.n_actuators = first.n_actuators
+        self.n_patterns = len(gaits)
+        self.n_sensors = 1 if len(gaits) == 2 else len(gaits)
+        if len(gaits) == 2:
+            switch = torch.tensor([[1.0], [-1.0]])
+        else:
+            switch = 2 * torch.eye(len(gaits)) - 1
+        self._switch = switch  # (K, S)
+
+    def sensor_inputs(self, batch: int, *, device: torch.device, dtype: torch.dtype) -> torch.Tensor:
+        """The switch held at each gait's value for the whole evaluation, (T, P, K, S)."""
+        return self._switch.to(device=device, dtype=dtype).expand(self.steps, batch, -1, -1)
+
+    def rollout(self, fire: torch.Tensor) -> Rollout:
+        """Score each switch position by its gait's legged body and sum (7.5); positions (T, P, K, legs)."""
+        rolls = [body.rollout(fire[:, :, k]) for k, body in enumerate(self.bodies)]
+        fitness = torch.stack([r.fitness for r in rolls]).sum(0)
+        return Rollout(fitness, torch.stack([r.positions for r in rolls], 2))
+
+    def gait_fitness(self, fire: torch.Tensor) -> dict[str, torch.Tensor]:
+        """Each gait's own fitness (P,) under its switch position (the per-gait table of 8.3)."""
+        return {
+            g: body.rollout(fire[:, :, k]).fitness
+            for k, (g, body) in enumerate(zip(self.gaits, self.bodies, strict=True))
+        }
+
+    @property
+    def max_fitness(self) -> float:
+        """The sum of the gaits' maxima."""
+        return float(sum(b.max_fitness for b in self.bodies))
+
+    def describe(self) -> dict:
+        """Legs, gaits, actuator model and each gait's maximum."""
+        lo, hi = self.actuator.contact
+        return {
+            **super().describe(),
+            "legs": list(self.legs),
+            "gaits": list(self.gaits),
+            "gait_max_fitness": {g: b.max_fitness for g, b in zip(self.gaits, self.bodies, strict=True)},
+            "actuator": self.actuator_name,
+            "range": self.range,
+            "dof": self.dof,
+            "contact": [lo, hi],
+        }
+
+    def settings(self) -> dict[str, Any]:
+        """The keyword arguments that rebuild this body."""
+        return {
+            "legs": list(self.legs),
+            "gaits": list(self.gaits),
+            "actuator": self.actuator_name,
+            "range": self.range,
+            "dof": self.dof,
+            "steps": self.steps,
+        }
+
+    def figure(self, positions: torch.Tensor, title: str = ""):
+        """Leg positions under each switch position, one panel per gait (Fig. 7-12); ``positions`` (T, K, legs)."""
+        from torchgrow.figures import gait_panels_figure
+
+        return gait_panels_figure(
+            positions,
+            [f"switch: {g}" for g in self.gaits],
+            contact=self.actuator.contact,
+            full_range=self.actuator.positions,
+            legs=self.legs,
+            title=title,
+        )
