@@ -106,6 +106,9 @@ def test_every_experiment_config_composes_and_grows_on_a_tiny_budget(name):
             config_name="config",
             overrides=[f"+experiment={name}", "growth.generations=0", "es.mu=2", "es.lam=4", "quiet=true"],
         )
+    for stage in cfg.get("stages") or []:  # a stage's own budget is tiny too
+        if stage.get("growth") and "generations" in stage.growth:
+            stage.growth.generations = 0
     settings = validate(cfg)
     result = grow_network(settings)
     assert len(result.stages) == len(settings.stages) >= 1

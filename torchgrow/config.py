@@ -41,6 +41,8 @@ class Stage:
     an empty network (it needs ``isolated`` or to be the first stage).
     ``copies``: the stage starts from this many copies of its starting network
     (7.4, "copy and paste"); the actuators are the copies' outputs in order.
+    ``init_ranges``: the stage's own initial neuron parameter ranges (``neuron``
+    in the stage entry; the model stays the run's), or None for the run's.
     """
 
     name: str
@@ -50,6 +52,7 @@ class Stage:
     isolated: bool = False
     source: str | None = None
     copies: int = 1
+    init_ranges: dict[str, tuple[float, float]] | None = None
 
 
 @dataclass(frozen=True)
@@ -76,7 +79,8 @@ class Settings:
     def for_stage(self, index: int) -> Settings:
         """The settings with stage ``index``'s body, placement and module plan."""
         st = self.stages[index]
-        return replace(self, body=st.body, placement=st.placement, growth=st.growth)
+        ranges = self.init_ranges if st.init_ranges is None else st.init_ranges
+        return replace(self, body=st.body, placement=st.placement, growth=st.growth, init_ranges=ranges)
 
 
 def _container(cfg: DictConfig | dict, key: str) -> dict[str, Any]:
@@ -189,7 +193,9 @@ def _bool(key: str, value: Any) -> bool:
     return value
 
 
-def _stages(cfg: DictConfig | dict, *, body_cfg: dict, placement: str, growth_cfg: dict) -> tuple[Stage, ...]:
+def _stages(
+    cfg: DictConfig | dict, *, body_cfg: dict, placement: str, growth_cfg: dict, neuron_cfg: dict
+) -> tuple[Stage, ...]:
     """The curriculum: ``stages`` entries merged onto the top-level body, placement and growth."""
     raw = cfg.get("stages")
     if raw is None:
@@ -202,7 +208,7 @@ def _stages(cfg: DictConfig | dict, *, body_cfg: dict, placement: str, growth_cf
         where = f"stages[{k}]"
         if not isinstance(entry, dict):
             raise ConfigError(f"{where}={entry!r}: expected a mapping with name, body, placement, growth")
-        _unknown(where, entry, {"name", "body", "placement", "growth", "isolated", "source", "copies"})
+        _unknown(where, entry, {"name", "body", "placement", "growth", "isolated", "source", "copies", "neuron"})
         name = entry.get("name", f"stage{k + 1}")
         own = dict(entry.get("body") or {})
         base = body_cfg if own.get("name", body_cfg.get("name")) == body_cfg.get("name") else {}
@@ -211,6 +217,11 @@ def _stages(cfg: DictConfig | dict, *, body_cfg: dict, placement: str, growth_cf
             growth = _growth({**growth_cfg, **(entry.get("growth") or {})})
             isolated = _bool("isolated", entry.get("isolated", False))
             copies = _int("copies", entry.get("copies", 1), low=1)
+            ranges = None
+            if entry.get("neuron"):
+                model, ranges = _neuron({**neuron_cfg, **entry["neuron"]})
+                if model.name != neuron_cfg.get("name"):
+                    raise ConfigError(f"neuron.name={model.name!r}: a stage keeps the run's neuron model")
         except ConfigError as err:
             raise ConfigError(f"{where} ({name}): {err}") from None
         source = entry.get("source")
@@ -229,7 +240,7 @@ def _stages(cfg: DictConfig | dict, *, body_cfg: dict, placement: str, growth_cf
                 f"{where} ({name}): its body has {body.n_actuators} actuators, fewer than the "
                 f"{out[-1].body.n_actuators} of the stage before; deconstraint only adds actuators"
             )
-        out.append(Stage(str(name), body, Placement(pl), growth, isolated, source, copies))
+        out.append(Stage(str(name), body, Placement(pl), growth, isolated, source, copies, ranges))
     return tuple(out)
 
 
@@ -251,7 +262,8 @@ def validate(cfg: DictConfig | dict) -> Settings:
     }
     keys = set(cfg.keys())
     _unknown("config", {k: None for k in keys}, top)
-    model, ranges = _neuron(_container(cfg, "neuron"))
+    neuron_cfg = _container(cfg, "neuron")
+    model, ranges = _neuron(dict(neuron_cfg))
     pl = _container(cfg, "placement")
     _unknown("placement", pl, {"name"})
     if pl.get("name") not in PLACEMENTS:
@@ -277,7 +289,13 @@ def validate(cfg: DictConfig | dict) -> Settings:
         every=_int("checkpoint.every", ck.get("every", 10), low=0),
         keep=_int("checkpoint.keep", ck.get("keep", 3), low=1),
     )
-    stages = _stages(cfg, body_cfg=_container(cfg, "body"), placement=pl["name"], growth_cfg=_container(cfg, "growth"))
+    stages = _stages(
+        cfg,
+        body_cfg=_container(cfg, "body"),
+        placement=pl["name"],
+        growth_cfg=_container(cfg, "growth"),
+        neuron_cfg=neuron_cfg,
+    )
     first = stages[0]
     return Settings(
         first.body,

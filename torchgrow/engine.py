@@ -50,7 +50,7 @@ def _output_selector(outputs: list[int]) -> slice | list[int]:
 
 def _sweep_steps(
     ys: tuple[torch.Tensor, ...],
-    drives: tuple[torch.Tensor, ...] | None,
+    drive: torch.Tensor | None,
     w_n: torch.Tensor,
     model: NeuronModel,
     params: dict[str, torch.Tensor],
@@ -62,23 +62,25 @@ def _sweep_steps(
     Each module hears the sensors of this step, the current output of every
     module updated before it in ``sweep`` and the previous output of the others
     (itself included).  A short Python loop over the modules, whole-population
-    tensors inside it.
+    tensors inside it; every view is made once, before the time loop.
     """
-    blocks = [
-        (a, b, w_n[:, a:b, :].transpose(1, 2).contiguous(), {k: v[..., a:b] for k, v in params.items()})
-        for a, b in sweep
-    ]
-    for k in range(len(ys) - 1):
+    steps = len(ys) - 1
+    blocks = []
+    for a, b in sweep:
+        w_ab = w_n[:, a:b, :].transpose(1, 2).contiguous()
+        p_ab = {k: v[..., a:b] for k, v in params.items()}
+        st_ab = tuple(st[..., a:b] for st in state)
+        drives = drive[..., a:b].unbind(0) if drive is not None else None
+        outs = tuple(y[..., a:b] for y in ys[1:])
+        blocks.append((w_ab, p_ab, st_ab, drives, outs))
+    for k in range(steps):
         y = ys[k + 1]
         y.copy_(ys[k])
-        for a, b, w_ab, p_ab in blocks:
-            s_ab = torch.bmm(y, w_ab)
-            if drives is not None:
-                s_ab += drives[k][..., a:b]
-            out, new = model.step(s_ab, p_ab, tuple(st[..., a:b] for st in state))
-            y[..., a:b] = out
-            for st, nw in zip(state, new, strict=True):
-                st[..., a:b] = nw
+        for w_ab, p_ab, st_ab, drives, outs in blocks:
+            s_ab = torch.bmm(y, w_ab) if drives is None else torch.baddbmm(drives[k], y, w_ab)
+            _, new = model.step(s_ab, p_ab, st_ab, out=outs[k])
+            for st, nw in zip(st_ab, new, strict=True):
+                st.copy_(nw)
 
 
 def run_network(
@@ -115,7 +117,7 @@ def run_network(
     params = {k: v.unsqueeze(1) for k, v in cand.params.items()}
     ys = record.unbind(0)  # per-step views, made once: indexing inside the loop costs more
     if sweep is not None:
-        _sweep_steps(ys, None if drive is None else drive.unbind(0), w_n, model, params, state, sweep)
+        _sweep_steps(ys, drive, w_n, model, params, state, sweep)
     elif drive is None:
         for k in range(steps):
             torch.bmm(ys[k], w_t, out=s)

@@ -5,7 +5,7 @@ the wrong type fails at composition, before any work, with Hydra's message
 naming the key and the value.  Ranges and cross-field rules (alpha < 1, more
 children than zero, ...) are checked next by ``torchgrow.config.validate``.
 The schemas live in the ConfigStore group ``schema/`` (``schema/body/legged``,
-``schema/body/vision``, ``schema/body/dual_gait``,
+``schema/body/vision``, ``schema/body/dual_gait``, ``schema/body/integration``,
 ``schema/neuron/{sadm,mmm,mp}``, ``schema/placement/placement``, ``schema/es/es``),
 so they do not show up as options of the groups they check; each YAML option
 names its schema in its defaults list (``- /schema/body/biped@_here_``), and
@@ -61,6 +61,18 @@ class DualGaitSchema:
     range: int = 1
     dof: int = 1
     steps: int = 500
+
+
+@dataclass
+class IntegrationSchema:
+    """``body=integration``: the vision network selects which gait network reaches the outputs (8.3)."""
+
+    name: str = "integration"
+    select: str = "vision"
+    gaits: List[str] = field(default_factory=lambda: ["walk", "jump"])  # noqa: UP006
+    select_patterns: List[str] = field(default_factory=lambda: ["walk", "retreat"])  # noqa: UP006
+    steps: int = 500
+    networks: Optional[Any] = None  # noqa: UP045 -- null: the networks of the stages named above
 
 
 def neuron_schema(model: NeuronModel) -> type:
@@ -129,6 +141,7 @@ def register() -> None:
     cs.store(group="schema/body", name="legged", node=LeggedSchema)
     cs.store(group="schema/body", name="vision", node=VisionSchema)
     cs.store(group="schema/body", name="dual_gait", node=DualGaitSchema)
+    cs.store(group="schema/body", name="integration", node=IntegrationSchema)
     for model in NEURONS.values():
         cs.store(group="schema/neuron", name=model.name, node=neuron_schema(model))
     cs.store(group="schema/placement", name="placement", node=PlacementSchema)

@@ -7,6 +7,7 @@ from typing import Any
 
 from torchgrow.bodies.base import Body, Rollout
 from torchgrow.bodies.dual import DualGaitBody
+from torchgrow.bodies.integration import IntegrationBody
 from torchgrow.bodies.legged import (
     ACTUATORS,
     GAITS,
@@ -25,6 +26,7 @@ BODIES: dict[str, Callable[..., Body]] = {
     "legged": LeggedBody,
     "vision": VisionBody,
     "dual_gait": DualGaitBody,
+    "integration": IntegrationBody,
 }
 
 
@@ -39,6 +41,7 @@ __all__ = [
     "ACTUATORS",
     "BODIES",
     "GAITS",
+    "IntegrationBody",
     "Actuator",
     "Biped",
     "Body",

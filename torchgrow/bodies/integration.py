@@ -1,0 +1,192 @@
+"""System integration: a vision network selects which gait network reaches the legs (thesis 8.3, Fig. 8-10).
+
+The system is built from previously grown networks, frozen: the vision stage-1
+network (one pixel, 4 leg-pattern outputs, 8.2) and the biped walking and
+jumping networks (2 outputs each, 6.2, C.2).  An interface network is grown
+between them that acts as a 2-to-1 multiplexer: when the vision network sees
+the walking pattern (pixel OFF: its leg pattern ``walk``) the walking gait must
+reach the 2 output neurons, when it sees the other pattern (pixel ON:
+``retreat``) the jumping gait.  "The ES is not allowed to form connections from
+the new module to the previously evolved networks" (8.3): the earlier networks
+only feed the interface, so each runs exactly as it did alone, in its own
+dynamics -- the vision network answers its pixel in one swept step (8.2), the
+gait networks oscillate for ``steps`` steps -- and what they output is the
+interface network's input.  This body holds them and presents their output
+neurons to the interface network as its sensors, +1 when the neuron fires and -1
+when it does not, in this order: the vision network's outputs, then each gait
+network's outputs.
+
+Evaluation: one pattern per gait (``n_patterns``), each ``steps`` steps with the
+vision input held; the interface modules are swept within each step (``sweep``),
+so the relay has no delay through the interface's own modules.  Fitness (8.3):
+1 for every output neuron at every step whose spike equals the selected gait
+network's corresponding output at that step; with 2 outputs, 500 steps and 2
+gaits the maximum is 2000 (thesis: 1997 with interface modules 2:4:3:5:2).
+
+The networks come from earlier stages of the same run (``parts``, bound when
+the interface stage starts) or are given directly (``networks``: network files
+or their dicts), so the body rebuilds from its ``settings()`` alone.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from torchgrow.bodies.base import Body, Rollout
+from torchgrow.bodies.vision import VisionBody
+
+
+def _network(value: Any, name: str):
+    from torchgrow.io import load_network, network_from_dict
+
+    if isinstance(value, (str, Path)):
+        return load_network(value)[0]
+    if isinstance(value, dict):
+        return network_from_dict(json.loads(json.dumps(value)), source=f"integration network {name!r}")
+    if hasattr(value, "growth_modules"):
+        return value
+    raise ValueError(f"networks.{name}={value!r}: expected a network file, a network dict or a network")
+
+
+class IntegrationBody(Body):
+    """A multiplexer test bench: the selected gait network's outputs must reach the outputs (thesis 8.3)."""
+
+    name = "integration"
+    sweep = True
+
+    def __init__(
+        self,
+        *,
+        select: str = "vision",
+        gaits: list[str] | tuple[str, ...] = ("walk", "jump"),
+        select_patterns: list[str] | tuple[str, ...] = ("walk", "retreat"),
+        steps: int = 500,
+        networks: dict[str, Any] | None = None,
+    ) -> None:
+        gaits, select_patterns = tuple(map(str, gaits)), tuple(map(str, select_patterns))
+        if len(gaits) < 2 or len(set(gaits)) != len(gaits) or select in gaits:
+            raise ValueError(f"gaits={list(gaits)}: expected two or more distinct names, none of them {select!r}")
+        if len(select_patterns) != len(gaits):
+            raise ValueError(f"select_patterns={list(select_patterns)}: expected one vision pattern per gait {gaits}")
+        if steps < 1:
+            raise ValueError(f"steps must be >= 1, got {steps}")
+        self.select, self.gaits, self.select_patterns, self.steps = select, gaits, select_patterns, steps
+        self.names = (select, *gaits)
+        self.parts = self.names if networks is None else ()  # bound at its stage's start, from those stages
+        self.n_patterns = len(gaits)
+        self.networks: dict[str, Any] = {}
+        self.n_actuators = 2
+        self._sensors: torch.Tensor | None = None
+        if networks is not None:
+            missing = sorted(set(self.names) - set(networks))
+            if missing:
+                raise ValueError(f"networks: missing {missing}; expected one per name of {list(self.names)}")
+            self.bind({k: _network(networks[k], k) for k in self.names})
+
+    def bind(self, parts: dict[str, Any]) -> None:
+        """Take the vision and gait networks (by stage name) and record what each outputs (8.3)."""
+        from torchgrow.engine import network_candidates, run_network, simulate_network
+
+        missing = [k for k in self.names if k not in parts]
+        if missing:
+            raise ValueError(
+                f"the integration body needs the networks of stages {list(self.names)}; "
+                f"missing {missing} (earlier isolated stages: {list(parts)})"
+            )
+        nets = {k: parts[k] for k in self.names}
+        vision = nets[self.select]
+        grid = round(vision.n_sensors**0.5)
+        if grid * grid != vision.n_sensors or len(vision.outputs) != VisionBody.n_actuators:
+            raise ValueError(f"{self.select!r}: a vision network has a square grid of sensors and 4 outputs")
+        eye = VisionBody(grid=grid, present="all")
+        names = [p.name for p in eye.patterns]
+        unknown = [p for p in self.select_patterns if p not in names]
+        if unknown:
+            raise ValueError(f"select_patterns {unknown} are not patterns of the {grid}x{grid} grid ({names})")
+        seen = simulate_network(vision, eye).positions[0, 0] > 0.5  # (all patterns, 4) legs fired
+        chosen = seen[[names.index(p) for p in self.select_patterns]]  # (K, 4)
+        outs = []
+        for g in self.gaits:
+            net = nets[g]
+            if net.n_sensors or not net.outputs:
+                raise ValueError(f"{g!r}: a gait network has no sensors and some outputs")
+            if len(net.outputs) != self.n_actuators:
+                raise ValueError(f"{g!r} drives {len(net.outputs)} outputs; the interface relays {self.n_actuators}")
+            out = run_network(network_candidates(net), net.model, self.steps, None)[:, 0]
+            outs.append(out[:, net.outputs] > 0.5)  # (T, 2)
+        gait_fire = torch.cat(outs, 1)  # (T, 2 * gaits)
+        t, k = self.steps, len(self.gaits)
+        sensors = torch.cat([chosen.unsqueeze(0).expand(t, k, -1), gait_fire.unsqueeze(1).expand(t, k, -1)], 2)
+        self._sensors = sensors.float() * 2 - 1  # (T, K, S): +1 fires, -1 does not
+        self._targets = torch.stack(outs, 1)  # (T, K, 2): gait k's outputs under pattern k
+        self.networks = nets
+        self.n_sensors = int(sensors.shape[2])
+
+    def _bound(self) -> torch.Tensor:
+        if self._sensors is None:
+            raise RuntimeError(
+                f"the integration body is not bound: it is built on the networks of stages {list(self.names)} "
+                "when its stage starts, or on networks=... given to it"
+            )
+        return self._sensors
+
+    def sensor_inputs(self, batch: int, *, device: torch.device, dtype: torch.dtype) -> torch.Tensor:
+        """The earlier networks' outputs, (T, P, K, S): the vision answer to pattern k, then every gait's outputs."""
+        return self._bound().to(device=device, dtype=dtype).unsqueeze(1).expand(-1, batch, -1, -1)
+
+    def rollout(self, fire: torch.Tensor) -> Rollout:
+        """1 per output neuron per step that relays the selected gait (8.3); positions are the outputs."""
+        self._bound()
+        right = fire == self._targets.to(fire.device).unsqueeze(1)  # (T, P, K, 2)
+        return Rollout(right.sum((0, 2, 3)).to(torch.float32), fire.to(torch.float32))
+
+    def gait_fitness(self, fire: torch.Tensor) -> dict[str, torch.Tensor]:
+        """Each gait's share of the fitness (P,), as in 8.3's Table 2."""
+        right = fire == self._targets.to(fire.device).unsqueeze(1)
+        return {g: right[:, :, k].sum((0, 2)).to(torch.float32) for k, g in enumerate(self.gaits)}
+
+    def targets(self) -> torch.Tensor:
+        """What each pattern's outputs must be, (T, K, 2) bool: the selected gait network's outputs."""
+        self._bound()
+        return self._targets.clone()
+
+    @property
+    def max_fitness(self) -> float:
+        """2 outputs x ``steps`` x one evaluation per gait (2000 for 500 steps and 2 gaits)."""
+        return float(self.n_actuators * self.steps * len(self.gaits))
+
+    def describe(self) -> dict:
+        """What selects, which gaits, the vision patterns that select them, the sensor layout."""
+        layout = [f"{self.select}.out{i}" for i in range(4)] + [f"{g}.out{i}" for g in self.gaits for i in range(2)]
+        return {
+            **super().describe(),
+            "select": self.select,
+            "gaits": list(self.gaits),
+            "select_patterns": list(self.select_patterns),
+            "sensors": layout,
+            "bound": self._sensors is not None,
+        }
+
+    def settings(self) -> dict[str, Any]:
+        """The keyword arguments that rebuild this body, the earlier networks included (as dicts)."""
+        from torchgrow.io import network_to_dict
+
+        out: dict[str, Any] = {
+            "select": self.select,
+            "gaits": list(self.gaits),
+            "select_patterns": list(self.select_patterns),
+            "steps": self.steps,
+        }
+        if self.networks:
+            out["networks"] = {k: network_to_dict(v) for k, v in self.networks.items()}
+        return out
+
+    def figure(self, positions: torch.Tensor, title: str = ""):
+        """Outputs against the selected gait's outputs, one panel per gait (Figs. 8-11, 8-12); positions (T, K, 2)."""
+        from torchgrow.figures import relay_figure
+
+        return relay_figure(positions > 0.5, self.targets(), [f"selects {g}" for g in self.gaits], title=title)
