@@ -29,6 +29,26 @@ THESIS = {
     "quadruped_trot_2dof": ("7.3, C.4", "+ 4:3:2:1:2: 35 neurons in 11 modules"),
     "biped_jump": ("C.2", "2:2:2, 6 neurons"),
     "quadruped_pronk": ("C.2", "4:1:1:1, 7 neurons"),
+    "vision_sadm": (
+        "8.2, Figs. 8-3 to 8-5",
+        "SADM, free placement: 1x1 mastered with 4:2 (20 of 20); 3x3 reached 20 of 40 with 4:3 (go right, go left) "
+        "and stalled there through modules of 2, 3, 4 and 5 neurons",
+    ),
+    "vision": (
+        "8.2, Figs. 8-6 to 8-9",
+        "McCulloch-Pitts neurons, front placement: 3x3 mastered (all 4 patterns) with 4 modules of 4 neurons; "
+        "stages 1 and 3 mastered",
+    ),
+    "dual_gait": ("7.5, Fig. 7-12", "a first module of 4 neurons failed to switch gaits, 5 succeeded; 5:3:2:1"),
+    "copy_paste": ("7.4, Fig. 7-10", "hop 2:3, then translation modules 2:2:3: 17 neurons (the direct walk needs 7)"),
+    "integration": (
+        "8.3, Figs. 8-11, 8-12, Table 2",
+        "interface 2:4:3:5:2 reached 1997 of 2000 (walk 998, jump 999) with 1500 generations per module",
+    ),
+}
+
+THESIS_GAIT_TABLE = {  # 8.3, Table 2: per interface module, fitness for walking, jumping, total
+    "integration": [(882, 755, 1637), (910, 840, 1750), (903, 900, 1803), (953, 948, 1901), (998, 999, 1997)],
 }
 
 
@@ -84,6 +104,7 @@ def experiment_section(name: str, runs: list[dict], img_dir: Path, doc_dir: Path
     ]
     order = sorted(range(len(runs)), key=lambda i: final[i])
     median_run = runs[order[len(order) // 2]]
+    lines += gait_section(name, median_run)
     img_dir.mkdir(parents=True, exist_ok=True)
     for fig in ("legs.png", "fitness.png"):
         src = median_run["_dir"] / fig
@@ -93,6 +114,63 @@ def experiment_section(name: str, runs: list[dict], img_dir: Path, doc_dir: Path
             lines.append(f"![{name} {fig[:-4]} (seed {median_run['seed']})]({dst.relative_to(doc_dir).as_posix()})")
     lines.append("")
     return lines
+
+
+def gait_rows(run_dir: Path) -> list[tuple[str, dict[str, float]]]:
+    """Each gait's fitness after each module of the last stage (8.3's Table 2), from the run's network file.
+
+    The network after module m is its first m modules (growth only adds frozen
+    modules), resimulated on the body that ``network.json`` records; only for
+    bodies that score several gaits (``gait_fitness``).  Empty otherwise.
+    """
+    path = run_dir / "network.json"
+    if not path.exists():
+        return []
+    from torchgrow.bodies import BODIES, make_body
+    from torchgrow.engine import simulate_network
+    from torchgrow.io import network_from_dict
+
+    data = json.loads(path.read_text())
+    info = data.get("body") or {}
+    if info.get("name") not in BODIES:
+        return []
+    body = make_body(info["name"], **info.get("settings", {}))
+    if not hasattr(body, "gait_fitness"):
+        return []
+    rows = []
+    for m in range(1, len(data["modules"]) + 1):
+        net = network_from_dict({**data, "modules": data["modules"][:m], "outputs": []}, source=str(path))
+        if any(o >= net.n_neurons for o in data["outputs"]):
+            continue  # the outputs are on a later module (front placement)
+        net.outputs = list(data["outputs"])
+        sim = simulate_network(net, body)
+        fire = sim.outputs[..., net.outputs] > 0.5
+        sizes = ":".join(str(mod["size"]) for mod in data["modules"][:m])
+        rows.append((sizes, {g: float(v[0]) for g, v in body.gait_fitness(fire).items()}))
+    return rows
+
+
+def gait_section(name: str, run: dict) -> list[str]:
+    """Markdown table of each gait's fitness per module of the median run, beside the thesis' (Table 2 of 8.3)."""
+    rows = gait_rows(run["_dir"])
+    if not rows:
+        return []
+    gaits = list(rows[0][1])
+    thesis = THESIS_GAIT_TABLE.get(name, [])
+    head = "| modules | " + " | ".join(gaits) + " | total |"
+    if thesis:
+        head += " thesis (" + ", ".join(gaits) + ", total) |"
+    lines = [
+        f"Per-gait fitness after each module (seed {run['seed']}, the median run):",
+        "",
+        head,
+        "|" + "---|" * (len(gaits) + 2 + (1 if thesis else 0)),
+    ]
+    for k, (sizes, fit) in enumerate(rows):
+        cells = " | ".join(f"{fit[g]:g}" for g in gaits)
+        ref = f" {', '.join(map(str, thesis[k]))} |" if k < len(thesis) else (" |" if thesis else "")
+        lines.append(f"| {sizes} | {cells} | {sum(fit.values()):g} |{ref}")
+    return [*lines, ""]
 
 
 def bench_section(data: dict) -> list[str]:
