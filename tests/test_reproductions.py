@@ -21,7 +21,13 @@ from torchgrow.growth import grow_network
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
 EXPERIMENTS = sorted(p.stem for p in (CONF / "experiment").glob("*.yaml"))
-THESIS_FIGURE = {"biped_walk": 440.0, "placement_rear_then_front": 450.0 / 480.0}  # absolute, or share of max
+THESIS_FIGURE = {  # absolute, or share of max
+    "biped_walk": 440.0,
+    "placement_rear_then_front": 450.0 / 480.0,
+    "integration": 1997.0,
+}
+EVERY_STAGE = {"vision"}  # 8.2: every pattern of every stage mastered
+STALLS = {"vision_sadm": 1}  # 8.2: SADM masters stage 1 but stalls in stage 2 (index 1), the thesis' finding
 
 
 def _grow(name: str, seed: int):
@@ -30,10 +36,22 @@ def _grow(name: str, seed: int):
     return grow_network(validate(cfg))
 
 
+def _median_stage(results, k: int) -> float:
+    return statistics.median(r.stages[k].best_fitness for r in results)
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("name", EXPERIMENTS)
 def test_experiment_reaches_95_percent_of_its_maximum(name):
     results = [_grow(name, seed) for seed in range(5)]
+    if name in STALLS:
+        stall = STALLS[name]
+        assert _median_stage(results, 0) == results[0].stages[0].max_fitness, f"{name}: stage 1 not mastered"
+        assert _median_stage(results, stall) < results[0].stages[stall].max_fitness, f"{name}: no stall"
+        return
+    for k in range(len(results[0].stages)) if name in EVERY_STAGE else ():
+        top = results[0].stages[k].max_fitness
+        assert _median_stage(results, k) == top, f"{name}: stage {k + 1} median below its maximum {top}"
     best = statistics.median(r.best_fitness for r in results)
     top = results[0].max_fitness
     assert best >= 0.95 * top, f"{name}: median {best} of max {top}"
