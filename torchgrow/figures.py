@@ -220,6 +220,115 @@ def sweep_figure(
     return fig
 
 
+def gait_panels_figure(
+    positions: torch.Tensor,
+    names: Sequence[str],
+    *,
+    contact: tuple[int, int] | None = None,
+    full_range: int | None = None,
+    legs: Sequence[str] = (),
+    title: str = "",
+) -> Figure:
+    """Leg positions against time, one panel per input pattern (the gaits of Fig. 7-12, 8-12).
+
+    ``positions`` is (T, K, J) for one network: K patterns (switch positions), J legs.
+    """
+    pos = positions.detach().cpu().float()
+    steps, k, joints = pos.shape
+    fig, axes = plt.subplots(k, 1, figsize=(8, 2.4 * k + 0.4), dpi=100, sharex=True, squeeze=False)
+    t = torch.arange(1, steps + 1)
+    labels = [f"{leg} leg" for leg in legs] if len(legs) == joints else [f"leg {j + 1}" for j in range(joints)]
+    for i in range(k):
+        ax = axes[i][0]
+        if contact is not None:
+            ax.axhspan(contact[0], contact[1], color="tab:green", alpha=0.12, label="ground contact")
+        for j in range(joints):
+            ax.plot(t, pos[:, i, j], lw=1.2, label=labels[j])
+        if full_range is not None:
+            ax.set_ylim(-2, full_range + 2)
+        ax.set_xlim(0, steps)
+        ax.set_ylabel("leg position")
+        ax.set_title(names[i], fontsize=9)
+        ax.legend(loc="upper right", fontsize=7, ncol=joints + 1)
+    axes[-1][0].set_xlabel("time step")
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def relay_figure(
+    fired: torch.Tensor, targets: torch.Tensor, names: Sequence[str], *, title: str = "", steps: int = 120
+) -> Figure:
+    """The outputs' spikes against the selected gait network's, one panel per pattern (Figs. 8-11, 8-12, 8.3).
+
+    ``fired`` and ``targets`` are (T, K, 2) bool; the first ``steps`` steps are drawn,
+    each output as a raster line, a red tick where it does not relay its target.
+    """
+    fired, targets = fired.detach().cpu().bool(), targets.detach().cpu().bool()
+    t_max, k, outs = fired.shape
+    steps = min(steps, t_max)
+    fig, axes = plt.subplots(k, 1, figsize=(8, 1.6 * k + 0.8), dpi=100, sharex=True, squeeze=False)
+    t = torch.arange(1, steps + 1)
+    for i in range(k):
+        ax = axes[i][0]
+        for o in range(outs):
+            base = 3 * (outs - 1 - o)
+            ax.step(t, base + 1.2 * targets[:steps, i, o].float(), where="mid", color="grey", lw=2.5, alpha=0.5)
+            ax.step(t, base + 1.2 * fired[:steps, i, o].float(), where="mid", color="tab:blue", lw=1)
+            wrong = (fired[:steps, i, o] != targets[:steps, i, o]).nonzero().flatten()
+            ax.plot(t[wrong], [base - 0.4] * len(wrong), "|", color="tab:red", ms=6)
+        right = int((fired[:, i] == targets[:, i]).sum())
+        ax.set_title(f"{names[i]}: {right} of {t_max * outs} relayed", fontsize=9)
+        ax.set_yticks([3 * (outs - 1 - o) + 0.6 for o in range(outs)], [f"out {o}" for o in range(outs)])
+    axes[-1][0].set_xlabel("time step (grey: the selected gait network, blue: the interface output)")
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def vision_figure(body: object, fired: torch.Tensor, *, title: str = "") -> Figure:
+    """Each visual pattern beside the leg pattern the network produced and the target (thesis Figs. 8-4, 8-8, 8-9).
+
+    ``body`` is a ``VisionBody``; ``fired`` (K, 4) bool holds the output legs that fired
+    for each of its shown patterns.  A leg square is filled when the leg fires;
+    a label says whether the whole leg pattern is correct.
+    """
+    from torchgrow.bodies.vision import LEGS, pixel_values, sensor_order
+
+    patterns = body.patterns[: body.shown]  # type: ignore[attr-defined]
+    k = len(patterns)
+    fig, axes = plt.subplots(2, k, figsize=(1.7 * k + 0.6, 3.6), dpi=100, squeeze=False)
+    fired = fired.detach().cpu().bool()
+    for j, pat in enumerate(patterns):
+        g = len(pat.pixels)
+        img = torch.ones(g, g)
+        off = (5 - g) // 2
+        for v, (r, q) in zip(pixel_values(pat), sensor_order()[: g * g], strict=True):
+            img[r - off, q - off] = 0.0 if v > 0 else 1.0
+        top = axes[0][j]
+        top.imshow(img, cmap="gray", vmin=0, vmax=1)
+        top.set_xticks([])
+        top.set_yticks([])
+        top.set_title(pat.name, fontsize=9)
+        bottom = axes[1][j]
+        target = [c == "1" for c in pat.legs]
+        for i, leg in enumerate(LEGS):
+            x, y = i % 2, 1 - i // 2
+            on = bool(fired[j, i])
+            colour = "tab:green" if on == target[i] else "tab:red"
+            bottom.add_patch(Rectangle((x + 0.1, y + 0.1), 0.8, 0.8, fc=colour if on else "white", ec=colour, lw=2))
+            bottom.text(x + 0.5, y + 0.5, leg, ha="center", va="center", fontsize=8, color="black")
+        ok = bool((fired[j] == torch.tensor(target)).all())
+        bottom.set_title(f"{pat.legs}: {'correct' if ok else 'wrong'}", fontsize=8, color="black" if ok else "tab:red")
+        bottom.set_xlim(0, 2)
+        bottom.set_ylim(0, 2)
+        bottom.set_aspect("equal")
+        bottom.axis("off")
+    fig.suptitle(title or "visual patterns and the leg patterns produced (filled: fires)", fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
 def save_figure(fig: Figure, path: str | Path) -> Path:
     """Write ``fig`` as a PNG and close it."""
     path = Path(path)

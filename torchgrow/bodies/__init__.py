@@ -6,6 +6,8 @@ from collections.abc import Callable
 from typing import Any
 
 from torchgrow.bodies.base import Body, Rollout
+from torchgrow.bodies.dual import DualGaitBody
+from torchgrow.bodies.integration import IntegrationBody
 from torchgrow.bodies.legged import (
     ACTUATORS,
     GAITS,
@@ -16,8 +18,16 @@ from torchgrow.bodies.legged import (
     gait_max_fitness,
     walk_max_fitness,
 )
+from torchgrow.bodies.vision import PATTERNS, VisionBody
 
-BODIES: dict[str, Callable[..., Body]] = {"biped": Biped, "quadruped": Quadruped, "legged": LeggedBody}
+BODIES: dict[str, Callable[..., Body]] = {
+    "biped": Biped,
+    "quadruped": Quadruped,
+    "legged": LeggedBody,
+    "vision": VisionBody,
+    "dual_gait": DualGaitBody,
+    "integration": IntegrationBody,
+}
 
 
 def make_body(name: str, **settings: Any) -> Body:
@@ -31,12 +41,16 @@ __all__ = [
     "ACTUATORS",
     "BODIES",
     "GAITS",
+    "IntegrationBody",
     "Actuator",
     "Biped",
     "Body",
+    "DualGaitBody",
     "LeggedBody",
+    "PATTERNS",
     "Quadruped",
     "Rollout",
+    "VisionBody",
     "gait_max_fitness",
     "make_body",
     "walk_max_fitness",
