@@ -1,0 +1,100 @@
+"""Baselines side by side: growth against what one would use instead, on the same bodies (thesis 6.5).
+
+The thesis' claim (6.5) is that growth masters a gait in far fewer generations
+than evolving a whole fixed network (biped walk under 100 generations against
+McMinn's 1000; quadruped trot 104 against 1500).  The registry ``METHODS``
+names the peers; each runs on a ``Task`` for a seed and an evaluation budget
+and returns a ``BaselineResult``:
+
+* ``grow``: torchgrow with the task's experiment config (``grow.py``);
+* ``fixed_es``: the thesis' ES on a fixed network of the grown network's
+  planned size, all parameters at once (``fixed_es.py``);
+* ``fixed_es_2n``: the same on 2 x legs neurons (Golubitsky's and McMinn's
+  2n, 6.5);
+* ``cmaes``: CMA-ES on the real genes of the ``fixed_es`` network, every
+  connection on (``cmaes.py``);
+* ``neat``: NEAT (neat-python) with recurrent networks, run through an adapter
+  on the same batched engine (``neat_adapter.py``).
+
+The peers ``cma`` and ``neat-python`` are the optional extra ``baselines``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from torchgrow.baselines.cmaes import run_cmaes
+from torchgrow.baselines.fixed import twice_the_legs
+from torchgrow.baselines.fixed_es import run_fixed_es
+from torchgrow.baselines.grow import run_grow
+from torchgrow.baselines.neat_adapter import run_neat
+from torchgrow.baselines.result import REACHED_SHARE, BaselineResult, BudgetSpent, Recorder
+from torchgrow.baselines.task import TASKS, Task, load_task
+
+
+@dataclass(frozen=True)
+class Method:
+    """A method of the comparison: its name, what it is, and how to run it on a task."""
+
+    name: str
+    description: str
+    run: Callable[..., BaselineResult]
+    needs: str | None = None  # the optional package it imports
+
+    def __call__(self, task: Task, *, seed: int, budget: int) -> BaselineResult:
+        """Run the method on ``task`` with ``seed`` for at most ``budget`` evaluations."""
+        return self.run(task, seed=seed, budget=budget)
+
+
+METHODS: dict[str, Method] = {
+    m.name: m
+    for m in (
+        Method("grow", "torchgrow, the experiment's module plan", run_grow),
+        Method(
+            "fixed_es",
+            "thesis ES, fixed network of the grown size",
+            lambda task, **kw: run_fixed_es(task, n=task.grown_size, method="fixed_es", **kw),
+        ),
+        Method(
+            "fixed_es_2n",
+            "thesis ES, fixed network of 2 x legs neurons",
+            lambda task, **kw: run_fixed_es(task, n=twice_the_legs(task), method="fixed_es_2n", **kw),
+        ),
+        Method(
+            "cmaes",
+            "CMA-ES, fixed network of the grown size, all connections on",
+            lambda task, **kw: run_cmaes(task, n=task.grown_size, method="cmaes", **kw),
+            needs="cma",
+        ),
+        Method("neat", "NEAT (neat-python), recurrent sigmoid networks", run_neat, needs="neat"),
+    )
+}
+"""Every method of the comparison, in the order of its tables."""
+
+
+def neurons_of(method: str, task: Task) -> int | None:
+    """The fixed network size a method uses on ``task``, None for methods that choose their own."""
+    if method in ("fixed_es", "cmaes"):
+        return task.grown_size
+    if method == "fixed_es_2n":
+        return twice_the_legs(task)
+    return None
+
+
+__all__ = [
+    "METHODS",
+    "REACHED_SHARE",
+    "TASKS",
+    "BaselineResult",
+    "BudgetSpent",
+    "Method",
+    "Recorder",
+    "Task",
+    "load_task",
+    "neurons_of",
+    "run_cmaes",
+    "run_fixed_es",
+    "run_grow",
+    "run_neat",
+]

@@ -1,0 +1,121 @@
+"""``cmaes``: CMA-ES (the ``cma`` package) on the fixed network's real genes (thesis 5.2, 6.5).
+
+The same fixed, fully recurrent network as ``fixed_es`` (``fixed_spec``) and the
+same neuron model, but evolved by CMA-ES instead of the thesis' ES:
+
+* **Genes.** CMA-ES searches the real genes only: every neuron parameter (SADM:
+  threshold T, feedback P, leak alpha) and every weight.  **Connection status:
+  every permitted connection is on** (McMinn's CPGs were fully connected, 6.5);
+  CMA-ES can still silence a connection by driving its weight towards 0.
+* **Scaling and bounds.** Each gene is searched in a normalised coordinate
+  ``z``: gene = mid + half * z, where mid and half are the centre and half-width
+  of the gene's initial range (the range ``GenomeSpec.sample`` draws from), so
+  ``z`` in [-1, 1] spans the initial range of every gene alike.  The gene's hard
+  bounds (e.g. T in [-10, 10], weights in [-10, 10], alpha in [0, 1)) are given
+  to ``cma`` as its ``bounds`` option in z units: cma's ``BoundTransform`` maps
+  every candidate it hands out smoothly into the box (no flat plateaus from
+  clipping); ``GenomeSpec.clamp`` then only guards alpha's open upper bound.
+* **Batches.** Each CMA generation is one batch: ``ask`` -> every candidate
+  simulated together by the batched engine -> ``tell`` (cma minimises, so it is
+  told the negated fitness).  ``popsize`` defaults to 100 rather than cma's
+  4 + 3 ln(genes) (16 for the 7-neuron biped network, 23 for the 23-neuron
+  quadruped): large populations are the usual remedy on multimodal landscapes
+  (IPOP-CMA-ES) and fill a batch of the engine, whose cost per generation is
+  mostly the fixed time loop.
+* **Restarts.** When cma's own termination criteria stop a run (flat or stalled
+  fitness) before the budget is spent, CMA-ES restarts from a new random point
+  with the same population size and step size.
+* **Seeding.** Every start point and every cma ``seed`` option is drawn from a
+  ``numpy`` Generator seeded with the run's seed (cma reads seed 0 as "seed from
+  the clock", so seeds are drawn >= 1).  cma draws from numpy's global
+  generator; its state is saved and restored around the run.
+"""
+
+from __future__ import annotations
+
+import time
+import warnings
+
+import numpy as np
+import torch
+
+from torchgrow.baselines.fixed import fixed_spec
+from torchgrow.baselines.result import BaselineResult, Recorder
+from torchgrow.baselines.task import Task
+from torchgrow.engine import evaluate
+from torchgrow.genome import GenomeSpec, Population
+
+POPSIZE = 100
+SIGMA0 = 0.5
+"""Initial step size in z units (half the half-width of every gene's initial range)."""
+
+
+def _scaling(spec: GenomeSpec) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """``(mid, half, z_lower, z_upper)``: the normalisation of every real gene and its bounds in z units."""
+    lo, hi = spec.init_lower.double().numpy(), spec.init_upper.double().numpy()
+    lower, upper = spec.lower.double().numpy(), spec.upper.double().numpy()
+    mid = (lo + hi) / 2
+    half = (hi - lo) / 2
+    half = np.where(half > 0, half, np.maximum((upper - lower) / 2, 1.0))  # a fixed initial value
+    return mid, half, (lower - mid) / half, (upper - mid) / half
+
+
+def run_cmaes(
+    task: Task,
+    *,
+    seed: int,
+    budget: int,
+    n: int,
+    popsize: int = POPSIZE,
+    sigma0: float = SIGMA0,
+    method: str = "cmaes",
+) -> BaselineResult:
+    """Evolve the real genes of a fixed network of ``n`` neurons with CMA-ES for ``budget`` evaluations (6.5)."""
+    import cma
+
+    if popsize < 2:
+        raise ValueError(f"popsize={popsize}: CMA-ES needs at least 2 candidates a generation")
+    t0 = time.perf_counter()
+    spec = fixed_spec(task, n)
+    device = torch.device(task.settings.device)
+    rec = Recorder(budget=budget, max_fitness=task.max_fitness)
+    if not rec.room_for(popsize):
+        raise ValueError(f"budget={budget}: one CMA-ES generation needs {popsize} evaluations")
+    mid, half, z_lo, z_hi = _scaling(spec)
+    status = torch.ones(popsize, spec.n_status, dtype=torch.bool, device=device)
+    rng = np.random.default_rng(seed)
+    saved = np.random.get_state()
+    restarts = -1
+    try:
+        while rec.room_for(popsize):
+            restarts += 1
+            x0 = rng.uniform(np.maximum(z_lo, -1.0), np.minimum(z_hi, 1.0))
+            opts = {
+                "seed": int(rng.integers(1, 2**31 - 1)),
+                "popsize": popsize,
+                "bounds": [list(z_lo), list(z_hi)],
+                "verbose": -9,
+                "verb_log": 0,
+                "verb_disp": 0,
+            }
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                es = cma.CMAEvolutionStrategy(x0, sigma0, opts)
+                while rec.room_for(popsize) and not es.stop():
+                    z = np.asarray(es.ask())
+                    genes = torch.as_tensor(mid + half * z, dtype=torch.float32, device=device)
+                    pop = Population(spec.clamp(genes), status)
+                    fitness = evaluate(spec, pop, task.body)
+                    rec.record(popsize, float(fitness.max()))
+                    es.tell(list(z), (-fitness.double().cpu().numpy()).tolist())
+    finally:
+        np.random.set_state(saved)
+    return rec.result(
+        method=method,
+        task=task.name,
+        seed=seed,
+        neurons=n,
+        connections=spec.n_status,
+        wall_s=time.perf_counter() - t0,
+        extra={"popsize": popsize, "restarts": restarts, "genes": spec.n_real},
+    )

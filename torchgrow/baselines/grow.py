@@ -1,0 +1,78 @@
+"""``grow``: torchgrow itself, the task's experiment config grown module by module (thesis 5.6, 6.2, 6.3).
+
+``grow_network`` runs the task's validated settings unchanged (the thesis' ES,
+module plan and stopping rules); hooks record the best fitness after every
+generation against the evaluations spent.  Growth stops by its own rules (the
+plan ends, ``patience`` modules bring no gain, or the maximum is reached) or
+when the shared evaluation budget cannot hold another generation: as the next
+batch may be a new module's first population, growth is stopped once fewer than
+mu + lambda evaluations are left.  With the default budget (the plan's own
+maximum, ``Task.plan_budget``) the budget never cuts growth short.
+
+Neurons and connections are those of the grown network; a run cut by the budget
+in the middle of a module counts that module's neurons (and its best genome's
+connections) only if the module had already raised the best fitness.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import torch
+
+from torchgrow.baselines.result import BaselineResult, BudgetSpent, Recorder
+from torchgrow.baselines.task import Task
+from torchgrow.es import ESState
+from torchgrow.growth import ModuleRecord, grow_network
+from torchgrow.network import ModularNetwork
+
+
+def run_grow(task: Task, *, seed: int, budget: int, method: str = "grow") -> BaselineResult:
+    """Grow a controller for ``task`` with its experiment config, within ``budget`` evaluations (5.6)."""
+    t0 = time.perf_counter()
+    settings = task.with_seed(seed)
+    first = settings.es.mu + settings.es.lam
+    rec = Recorder(budget=budget, max_fitness=task.max_fitness)
+    if not rec.room_for(first):
+        raise ValueError(f"budget={budget}: a module's first population alone needs {first} evaluations")
+    frozen: dict[str, Any] = {"neurons": 0, "connections": 0, "best": -float("inf"), "modules": 0}
+    current: dict[str, Any] = {"size": 0, "es": None}
+
+    def on_module_start(index: int, size: int, generations: int, stage: int) -> None:
+        current["size"], current["es"] = size, None
+
+    def on_generation(step: int, module_gen: int, es: ESState, fitness: torch.Tensor, evals_per_s: float) -> None:
+        current["es"] = es
+        rec.record(len(fitness), max(float(fitness.max()), es.best_fitness))
+        if not rec.solved and rec.remaining < first:
+            raise BudgetSpent(f"{rec.remaining} evaluations left")
+
+    def on_module(record: ModuleRecord, network: ModularNetwork) -> None:
+        frozen.update(
+            neurons=network.n_neurons,
+            connections=network.n_connections(),
+            best=max(frozen["best"], record.best_fitness),
+            modules=len(network.growth_modules),
+        )
+        current["es"] = None
+
+    cut = False
+    try:
+        grow_network(settings, on_generation=on_generation, on_module=on_module, on_module_start=on_module_start)
+    except BudgetSpent:
+        cut = True
+    neurons, connections = frozen["neurons"], frozen["connections"]
+    es = current["es"]
+    if cut and es is not None and es.best_fitness > frozen["best"]:
+        neurons += current["size"]
+        connections += int(es.parents.status[0].sum())
+    return rec.result(
+        method=method,
+        task=task.name,
+        seed=seed,
+        neurons=neurons,
+        connections=connections,
+        wall_s=time.perf_counter() - t0,
+        extra={"modules": frozen["modules"] + (1 if neurons > frozen["neurons"] else 0), "cut_by_budget": cut},
+    )

@@ -1,0 +1,126 @@
+"""What every method of the comparison returns, and the evaluation budget it runs under (thesis 6.5).
+
+The thesis compares methods by the generations they need to master a gait
+(6.5: growth under 100 for the biped walk, McMinn's fixed network 1000).
+Generations of different algorithms hold different numbers of candidates, so
+the comparison counts *evaluations* (simulated candidates) instead: every
+method gets the same budget, evaluates whole batches, never exceeds it, and
+stops early at the body's maximum fitness.
+
+``Recorder`` keeps the curve of (evaluations so far, best fitness so far) after
+every batch; ``BaselineResult`` is the finished run.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+REACHED_SHARE = 0.95
+"""A run has mastered the task once its best fitness reaches this share of the maximum."""
+
+
+class BudgetSpent(Exception):
+    """Raised inside a method's callback to stop it: its evaluation budget is spent."""
+
+
+@dataclass(frozen=True)
+class BaselineResult:
+    """One run of one method on one task with one seed.
+
+    ``curve`` holds ``(evaluations, best fitness so far)`` after every batch;
+    ``evaluations`` is the total used (<= ``budget``); ``generations`` the
+    batches evaluated; ``neurons`` and ``connections`` describe the best
+    network (``connections`` None where a method cannot say); ``extra`` holds
+    method-specific counts (restarts, species, ...).
+    """
+
+    method: str
+    task: str
+    seed: int
+    budget: int
+    max_fitness: float
+    curve: list[tuple[int, float]]
+    evaluations: int
+    generations: int
+    best_fitness: float
+    neurons: int
+    connections: int | None
+    wall_s: float
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def share_of_max(self) -> float:
+        """Best fitness as a share of the maximum."""
+        return self.best_fitness / self.max_fitness if self.max_fitness else 1.0
+
+    @property
+    def evals_to_reached(self) -> int | None:
+        """Evaluations after which the best first reached 95% of the maximum, None if it never did."""
+        target = REACHED_SHARE * self.max_fitness
+        return next((e for e, f in self.curve if f >= target), None)
+
+
+class Recorder:
+    """Counts evaluations against the budget and keeps the best-so-far curve."""
+
+    def __init__(self, *, budget: int, max_fitness: float) -> None:
+        if isinstance(budget, bool) or not isinstance(budget, int) or budget < 1:
+            raise ValueError(f"budget={budget!r}: expected a whole number of evaluations >= 1")
+        self.budget = budget
+        self.max_fitness = float(max_fitness)
+        self.evaluations = 0
+        self.generations = 0
+        self.best = -float("inf")
+        self.curve: list[tuple[int, float]] = []
+
+    @property
+    def remaining(self) -> int:
+        """Evaluations still allowed."""
+        return self.budget - self.evaluations
+
+    @property
+    def solved(self) -> bool:
+        """Whether the best reached the body's maximum fitness."""
+        return self.best >= self.max_fitness
+
+    def room_for(self, batch: int) -> bool:
+        """Whether a batch of ``batch`` candidates may still be evaluated (budget left, maximum not reached)."""
+        return not self.solved and batch <= self.remaining
+
+    def record(self, batch: int, batch_best: float) -> None:
+        """Count a batch of ``batch`` evaluations whose best fitness was ``batch_best``."""
+        if batch > self.remaining:
+            raise BudgetSpent(f"a batch of {batch} evaluations exceeds the {self.remaining} left of {self.budget}")
+        self.evaluations += batch
+        self.generations += 1
+        self.best = max(self.best, float(batch_best))
+        self.curve.append((self.evaluations, self.best))
+
+    def result(
+        self,
+        *,
+        method: str,
+        task: str,
+        seed: int,
+        neurons: int,
+        connections: int | None,
+        wall_s: float,
+        extra: dict[str, Any] | None = None,
+    ) -> BaselineResult:
+        """The finished run."""
+        return BaselineResult(
+            method=method,
+            task=task,
+            seed=seed,
+            budget=self.budget,
+            max_fitness=self.max_fitness,
+            curve=list(self.curve),
+            evaluations=self.evaluations,
+            generations=self.generations,
+            best_fitness=self.best,
+            neurons=neurons,
+            connections=connections,
+            wall_s=wall_s,
+            extra=dict(extra or {}),
+        )

@@ -1,0 +1,84 @@
+"""The tasks the baselines are compared on: an experiment config and its body (thesis 6.2, 6.3, 6.5).
+
+A task is one of the experiment configs of ``conf/experiment/``, composed with
+Hydra exactly as ``scripts/grow.py +experiment=NAME`` composes it.  Growth runs
+the validated settings as they are; the fixed-topology baselines run on the
+same body (``settings.body``) with the same neuron model.
+
+Two numbers derived from the growth plan tie the methods together:
+
+* ``grown_size``: the neurons of the network the plan grows when every planned
+  module is kept (biped walk 2:2:3 = 7, quadruped trot 5:3:2:4:4:5 = 23, the
+  thesis' final networks of 6.2 and 6.3); the size of ``fixed_es``' network;
+* ``plan_budget``: the most evaluations the plan may use (every module evolved
+  for all its generations: mu + lambda, then lambda per generation); the
+  default evaluation budget of every method.
+
+Only single-stage tasks are supported: a fixed network cannot be deconstrained
+(5.5), so a curriculum has no fixed-topology counterpart yet.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from torchgrow.bodies import Body
+from torchgrow.config import ConfigError, Settings, validate
+
+CONF_DIR = Path(__file__).resolve().parents[2] / "conf"
+"""The project's Hydra config tree (``conf/`` beside the package)."""
+
+TASKS: dict[str, str] = {
+    "biped_walk": "biped walk {L},{R}, 180 positions, range 1, SADM (6.2, Fig. 6-10)",
+    "quadruped_trot": "quadruped trot {FL,RR},{FR,RL}, hips only, SADM (6.3, Fig. 6-13, C.1)",
+}
+"""Task name (an experiment config) -> what it is.  Add the vision stage 2 task here when it exists."""
+
+
+@dataclass(frozen=True)
+class Task:
+    """An experiment config validated into settings, and the numbers the comparison derives from it."""
+
+    name: str
+    settings: Settings
+
+    @property
+    def body(self) -> Body:
+        """The body every method is scored on."""
+        return self.settings.body
+
+    @property
+    def max_fitness(self) -> float:
+        """The body's theoretical maximum fitness."""
+        return float(self.settings.body.max_fitness)
+
+    @property
+    def grown_size(self) -> int:
+        """Neurons of the network the growth plan grows with every module kept (6.2, 6.3)."""
+        plan = self.settings.growth
+        return sum(plan.size_of(k) for k in range(plan.n_modules))
+
+    @property
+    def plan_budget(self) -> int:
+        """The most evaluations the growth plan may use: per module mu + lambda, then lambda a generation (5.6)."""
+        es, plan = self.settings.es, self.settings.growth
+        return plan.n_modules * (es.mu + es.lam + plan.generations * es.lam)
+
+    def with_seed(self, seed: int) -> Settings:
+        """The task's settings with ``seed`` (every random draw of a run derives from it)."""
+        return replace(self.settings, seed=seed)
+
+
+def load_task(name: str, *, overrides: list[str] | None = None) -> Task:
+    """Compose and validate the experiment config of task ``name`` (``+experiment=name`` plus ``overrides``)."""
+    if name not in TASKS:
+        raise ConfigError(f"task={name!r}: unknown task; expected one of: {', '.join(TASKS)}")
+    from hydra import compose, initialize_config_dir
+
+    with initialize_config_dir(config_dir=str(CONF_DIR), version_base=None):
+        cfg = compose(config_name="config", overrides=[f"+experiment={name}", "quiet=true", *(overrides or [])])
+    settings = validate(cfg)
+    if len(settings.stages) > 1:
+        raise ConfigError(f"task={name!r} is a curriculum of {len(settings.stages)} stages; baselines need one body")
+    return Task(name, settings)
