@@ -20,7 +20,8 @@ def fixed_spec(task: Task, n: int) -> GenomeSpec:
     settings = task.settings
     body = settings.body
     if n < body.n_actuators:
-        raise ValueError(f"a fixed network for {task.name} needs >= {body.n_actuators} neurons (one per actuator), got {n}")
+        need = body.n_actuators
+        raise ValueError(f"a fixed network for {task.name} needs >= {need} neurons (one per actuator), got {n}")
     network = ModularNetwork(neuron=settings.neuron.name, n_sensors=body.n_sensors)
     return GenomeSpec(network, settings.placement, n, body.n_actuators).with_init(settings.init_ranges)
 

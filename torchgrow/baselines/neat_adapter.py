@@ -53,7 +53,7 @@ from torchgrow.baselines.result import BaselineResult, BudgetSpent, Recorder
 from torchgrow.baselines.task import Task
 from torchgrow.engine import simulate
 from torchgrow.genome import Candidates
-from torchgrow.neurons import NeuronModel, ParamSpec, Params, State
+from torchgrow.neurons import NeuronModel, Params, ParamSpec, State
 
 CONFIG_TEMPLATE = Path(__file__).with_name("neat.cfg")
 POP_SIZE = 150
@@ -93,8 +93,15 @@ def neat_config(*, pop_size: int, n_sensors: int, n_actuators: int, max_fitness:
     """A ``neat.Config`` from the bundled template, filled in for a body (neat-python reads configs from files)."""
     import neat
 
-    text = (template or CONFIG_TEMPLATE).read_text().format(
-        pop_size=pop_size, num_inputs=n_sensors + 1, num_outputs=n_actuators, fitness_threshold=repr(float(max_fitness))
+    text = (
+        (template or CONFIG_TEMPLATE)
+        .read_text()
+        .format(
+            pop_size=pop_size,
+            num_inputs=n_sensors + 1,
+            num_outputs=n_actuators,
+            fitness_threshold=repr(float(max_fitness)),
+        )
     )
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "neat.cfg"
