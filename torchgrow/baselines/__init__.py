@@ -24,10 +24,12 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from torchgrow.baselines.cmaes import POPSIZE as CMA_POPSIZE
 from torchgrow.baselines.cmaes import run_cmaes
 from torchgrow.baselines.fixed import twice_the_legs
 from torchgrow.baselines.fixed_es import run_fixed_es
 from torchgrow.baselines.grow import run_grow
+from torchgrow.baselines.neat_adapter import POP_SIZE as NEAT_POP_SIZE
 from torchgrow.baselines.neat_adapter import run_neat
 from torchgrow.baselines.result import REACHED_SHARE, BaselineResult, BudgetSpent, Recorder
 from torchgrow.baselines.task import TASKS, Task, load_task
@@ -40,6 +42,7 @@ class Method:
     name: str
     description: str
     run: Callable[..., BaselineResult]
+    first_batch: Callable[[Task], int]
     needs: str | None = None  # the optional package it imports
 
     def __call__(self, task: Task, *, seed: int, budget: int) -> BaselineResult:
@@ -47,27 +50,40 @@ class Method:
         return self.run(task, seed=seed, budget=budget)
 
 
+def _es_first(task: Task) -> int:
+    return task.settings.es.mu + task.settings.es.lam
+
+
 METHODS: dict[str, Method] = {
     m.name: m
     for m in (
-        Method("grow", "torchgrow, the experiment's module plan", run_grow),
+        Method("grow", "torchgrow, the experiment's module plan", run_grow, _es_first),
         Method(
             "fixed_es",
             "thesis ES, fixed network of the grown size",
             lambda task, **kw: run_fixed_es(task, n=task.grown_size, method="fixed_es", **kw),
+            _es_first,
         ),
         Method(
             "fixed_es_2n",
             "thesis ES, fixed network of 2 x legs neurons",
             lambda task, **kw: run_fixed_es(task, n=twice_the_legs(task), method="fixed_es_2n", **kw),
+            _es_first,
         ),
         Method(
             "cmaes",
             "CMA-ES, fixed network of the grown size, all connections on",
             lambda task, **kw: run_cmaes(task, n=task.grown_size, method="cmaes", **kw),
+            lambda task: CMA_POPSIZE,
             needs="cma",
         ),
-        Method("neat", "NEAT (neat-python), recurrent sigmoid networks", run_neat, needs="neat"),
+        Method(
+            "neat",
+            "NEAT (neat-python), recurrent sigmoid networks",
+            run_neat,
+            lambda task: NEAT_POP_SIZE,
+            needs="neat",
+        ),
     )
 }
 """Every method of the comparison, in the order of its tables."""

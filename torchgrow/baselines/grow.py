@@ -4,10 +4,12 @@
 module plan and stopping rules); hooks record the best fitness after every
 generation against the evaluations spent.  Growth stops by its own rules (the
 plan ends, ``patience`` modules bring no gain, or the maximum is reached) or
-when the shared evaluation budget cannot hold another generation: as the next
-batch may be a new module's first population, growth is stopped once fewer than
-mu + lambda evaluations are left.  With the default budget (the plan's own
-maximum, ``Task.plan_budget``) the budget never cuts growth short.
+when the shared evaluation budget cannot hold its next generation: a module's
+next lambda children (checked after each generation, while the module has
+generations left and has not reached the maximum) or a new module's first
+mu + lambda genomes (checked when the module is announced, before any of it is
+evaluated).  With the default budget (the plan's own maximum,
+``Task.plan_budget``) the budget never cuts growth short.
 
 Neurons and connections are those of the grown network; a run cut by the budget
 in the middle of a module counts that module's neurons (and its best genome's
@@ -32,7 +34,8 @@ def run_grow(task: Task, *, seed: int, budget: int, method: str = "grow") -> Bas
     """Grow a controller for ``task`` with its experiment config, within ``budget`` evaluations (5.6)."""
     t0 = time.perf_counter()
     settings = task.with_seed(seed)
-    first = settings.es.mu + settings.es.lam
+    first, lam = settings.es.mu + settings.es.lam, settings.es.lam
+    plan = settings.growth
     rec = Recorder(budget=budget, max_fitness=task.max_fitness)
     if not rec.room_for(first):
         raise ValueError(f"budget={budget}: a module's first population alone needs {first} evaluations")
@@ -41,12 +44,15 @@ def run_grow(task: Task, *, seed: int, budget: int, method: str = "grow") -> Bas
 
     def on_module_start(index: int, size: int, generations: int, stage: int) -> None:
         current["size"], current["es"] = size, None
+        if rec.remaining < first:
+            raise BudgetSpent(f"{rec.remaining} evaluations left, a new module needs {first}")
 
     def on_generation(step: int, module_gen: int, es: ESState, fitness: torch.Tensor, evals_per_s: float) -> None:
         current["es"] = es
         rec.record(len(fitness), max(float(fitness.max()), es.best_fitness))
-        if not rec.solved and rec.remaining < first:
-            raise BudgetSpent(f"{rec.remaining} evaluations left")
+        goes_on = module_gen < plan.generations and es.best_fitness < task.max_fitness
+        if goes_on and rec.remaining < lam:
+            raise BudgetSpent(f"{rec.remaining} evaluations left, the next generation needs {lam}")
 
     def on_module(record: ModuleRecord, network: ModularNetwork) -> None:
         frozen.update(

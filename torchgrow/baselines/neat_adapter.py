@@ -34,7 +34,7 @@ would exceed the evaluation budget, and neat-python itself stops at the
 fitness threshold, the body's maximum.  Configuration: the bundled
 ``neat.cfg`` (neat-python's usual recurrent settings), filled in from the task.
 **Seeding.** neat-python draws from Python's ``random`` module; the adapter seeds
-it with the run's seed through ``neat.Population(seed=...)`` and restores the
+it with the run's seed just before ``neat.Population`` is made and restores the
 module's previous state afterwards.
 """
 
@@ -203,7 +203,8 @@ def run_neat(
 
     saved = random.getstate()
     try:
-        population = neat.Population(config, seed=seed)
+        random.seed(seed)  # neat-python < 2 has no seed argument; 2.x reseeds only when given one
+        population = neat.Population(config)
         try:
             population.run(fitness_function, None)
         except BudgetSpent:

@@ -1,0 +1,95 @@
+"""scripts/compare.py: a quick real comparison writes well-formed CSV, markdown and PNG; bad input is refused."""
+
+from __future__ import annotations
+
+import csv
+import io
+import subprocess
+import sys
+from pathlib import Path
+
+import matplotlib.image as mpimg
+import pytest
+
+from torchgrow.baselines import METHODS
+from torchgrow.cli.compare import OUTPUTS, run
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _script(*argv: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, str(ROOT / "scripts" / "compare.py"), *argv],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=240,
+    )
+
+
+@pytest.fixture(scope="module")
+def quick(tmp_path_factory) -> Path:
+    """``compare.py task=biped_walk --quick`` with every method, seeds 0 and 1, a 2100-evaluation budget."""
+    out = tmp_path_factory.mktemp("compare") / "biped"
+    proc = _script("task=biped_walk", "--quick", f"out={out}")
+    assert proc.returncode == 0, proc.stderr
+    assert "compare on biped_walk" in proc.stdout and f"wrote {out / 'compare.png'}" in proc.stdout
+    return out
+
+
+def test_quick_run_writes_one_csv_row_per_method_and_seed(quick):
+    rows = list(csv.DictReader(io.StringIO((quick / "compare.csv").read_text())))
+    assert [(r["method"], r["seed"]) for r in rows] == [(m, s) for m in METHODS for s in ("0", "1")]
+    for r in rows:
+        assert 0 < int(r["evaluations"]) <= int(r["budget"]) == 2100
+        assert 0 <= float(r["best_fitness"]) <= float(r["max_fitness"]) == 454.0
+        assert int(r["neurons"]) >= 2 and float(r["wall_s"]) > 0
+    curves = list(csv.DictReader(io.StringIO((quick / "compare_curves.csv").read_text())))
+    assert {(c["method"], c["seed"]) for c in curves} == {(r["method"], r["seed"]) for r in rows}
+    last = {(c["method"], c["seed"]): c for c in curves}  # each run's last point is its final best
+    assert all(float(last[r["method"], r["seed"]]["best_fitness"]) == float(r["best_fitness"]) for r in rows)
+
+
+def test_quick_run_writes_a_markdown_table_and_a_png(quick):
+    md = (quick / "compare.md").read_text()
+    assert md.startswith("# Baselines on `biped_walk`") and "budget 2100 evaluations" in md
+    table = [line for line in md.splitlines() if line.startswith("| ")]
+    assert table[0].startswith("| method | network | neurons | reached 95% | evaluations to 95%")
+    assert [line.split(" | ")[0][2:] for line in table[1:]] == list(METHODS)
+    assert all(line.count("|") == table[0].count("|") for line in table)
+    image = mpimg.imread(quick / "compare.png")
+    assert image.shape[0] > 200 and image.shape[1] > 300
+
+
+def test_an_existing_comparison_is_never_overwritten(quick):
+    before = {name: (quick / name).read_bytes() for name in OUTPUTS}
+    proc = _script("task=biped_walk", "--quick", f"out={quick}")
+    assert proc.returncode == 2 and "compare.csv already exists" in proc.stderr
+    assert {name: (quick / name).read_bytes() for name in OUTPUTS} == before
+
+
+@pytest.mark.parametrize(
+    ("words", "message"),
+    [
+        (["task=vision_stage9"], "task='vision_stage9': unknown task; expected one of: biped_walk, quadruped_trot"),
+        (["seeds=0"], "task=NAME is required"),
+        (["task=biped_walk", "budget=0"], "budget=0: expected a whole number of evaluations >= 1"),
+        (["task=biped_walk", "budget=lots"], "budget='lots'"),
+        (["task=biped_walk", "budget=500"], "budget=500: method 'grow' evaluates 700 candidates"),
+        (["task=biped_walk", "methods=grow,hyperneat"], "unknown method 'hyperneat'"),
+        (["task=biped_walk", "seeds=a-b"], "seeds='a-b'"),
+        (["task=biped_walk", "seeds=1,1"], "listed twice"),
+        (["task=biped_walk", "colour=red"], "unknown key 'colour'"),
+        (["task=biped_walk", "device=tpu"], "device='tpu'"),
+    ],
+)
+def test_bad_input_exits_2_with_a_one_line_message_and_writes_nothing(tmp_path, capsys, words, message):
+    code = run([*words, f"out={tmp_path / 'out'}"], stream=io.StringIO())
+    err = capsys.readouterr().err
+    assert code == 2 and message in err and err.startswith("error: ") and err.count("\n") == 1
+    assert not (tmp_path / "out").exists()
+
+
+def test_the_script_reports_bad_input_with_a_nonzero_exit():
+    proc = _script("task=walk_on_water")
+    assert proc.returncode == 2 and "unknown task" in proc.stderr and not proc.stdout

@@ -1,0 +1,54 @@
+"""The comparison's figure: best fitness against evaluations, one curve per method (thesis 6.5, Fig. 6-12).
+
+Each method's line is the median over its seeds of the best fitness so far,
+its band the range (min to max).  A run that stopped early (it reached the
+maximum) keeps its final best up to the budget.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+from torchgrow.baselines.report import by_method  # noqa: E402
+from torchgrow.baselines.result import REACHED_SHARE, BaselineResult  # noqa: E402
+
+
+def best_on_grid(curve: Sequence[tuple[int, float]], grid: np.ndarray) -> np.ndarray:
+    """The best-so-far of ``curve`` at each evaluation count of ``grid`` (NaN before its first batch)."""
+    evals = np.array([e for e, _ in curve], dtype=float)
+    best = np.array([f for _, f in curve], dtype=float)
+    idx = np.searchsorted(evals, grid, side="right") - 1
+    return np.where(idx >= 0, best[np.clip(idx, 0, None)], np.nan)
+
+
+def comparison_figure(results: Sequence[BaselineResult], *, title: str = "", points: int = 400) -> Figure:
+    """Median (line) and range (band) over seeds of best fitness against evaluations, per method."""
+    budget = max(r.budget for r in results)
+    top = results[0].max_fitness
+    grid = np.linspace(0, budget, points)
+    fig, ax = plt.subplots(figsize=(8, 4.5), dpi=100)
+    for k, (method, runs) in enumerate(by_method(results).items()):
+        values = np.stack([best_on_grid(r.curve, grid) for r in runs])
+        have = ~np.isnan(values).all(0)  # grid points after some run's first batch
+        x, v = grid[have], values[:, have]
+        colour = f"C{k}"
+        ax.plot(x, np.nanmedian(v, 0), color=colour, lw=1.6, label=f"{method} ({len(runs)} seeds)")
+        ax.fill_between(x, np.nanmin(v, 0), np.nanmax(v, 0), color=colour, alpha=0.15, lw=0)
+    ax.axhline(top, color="grey", ls="--", lw=1, label=f"maximum {top:g}")
+    ax.axhline(REACHED_SHARE * top, color="grey", ls=":", lw=1, label=f"{100 * REACHED_SHARE:g}% of maximum")
+    ax.set_xlim(0, budget)
+    ax.set_ylim(0, 1.05 * top)
+    ax.set_xlabel("evaluations (simulated candidates)")
+    ax.set_ylabel("best fitness so far")
+    ax.set_title(title, fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="lower right")
+    fig.tight_layout()
+    return fig

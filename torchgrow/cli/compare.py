@@ -1,0 +1,228 @@
+"""``torchgrow-compare`` / ``python scripts/compare.py task=biped_walk``: growth against its peers (thesis 6.5).
+
+Runs every method of ``torchgrow.baselines.METHODS`` (growth, the fixed-topology
+ES on two network sizes, CMA-ES, NEAT) on one task with the same evaluation
+budget and the same seeds, and writes into the output directory:
+
+* ``compare.csv``: one row per method x seed (evaluations, best fitness,
+  evaluations to 95% of the maximum, neurons, connections, wall time);
+* ``compare_curves.csv``: every run's best fitness after every batch;
+* ``compare.md``: per method the median and range over seeds;
+* ``compare.png``: best fitness against evaluations, median line and range band per method.
+
+Settings are ``key=value`` words:
+
+* ``task=NAME`` (required): ``biped_walk`` or ``quadruped_trot``;
+* ``methods=a,b`` (default: all); ``seeds=0,1,2`` or ``seeds=0-4`` (default 0-4);
+* ``budget=N`` evaluations per run (default: the most the task's growth plan
+  may use, ``Task.plan_budget``: 92100 for the biped walk, 184200 for the trot);
+* ``out=DIR`` (default ``runs/compare/<task>``); ``device=cpu|cuda``.
+
+``--quick`` is a smoke run (seeds 0 and 1, budget 2100) unless the words say
+otherwise.  A directory that already holds a ``compare.csv`` is refused: nothing
+is ever overwritten.  Bad input prints one line and exits with status 2 before
+any run starts.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import shlex
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TextIO
+
+from torchgrow.atomic import atomic_write_text
+from torchgrow.baselines import METHODS, TASKS, BaselineResult, Task, load_task
+from torchgrow.baselines.figure import comparison_figure
+from torchgrow.baselines.report import curves_csv, markdown, runs_csv
+from torchgrow.config import ConfigError
+from torchgrow.figures import save_figure
+
+OUTPUTS = ("compare.csv", "compare_curves.csv", "compare.md", "compare.png")
+KEYS = ("task", "methods", "seeds", "budget", "out", "device")
+QUICK = {"seeds": "0,1", "budget": "2100"}
+DEFAULT_SEEDS = "0-4"
+
+
+class CompareError(ValueError):
+    """A bad setting, a missing optional package, or an output directory that holds a comparison already."""
+
+
+@dataclass(frozen=True)
+class Plan:
+    """A checked comparison: the task, the methods, the seeds, the budget and where the results go."""
+
+    task: Task
+    methods: list[str]
+    seeds: list[int]
+    budget: int
+    out: Path
+
+
+def _words(words: list[str]) -> dict[str, str]:
+    values: dict[str, str] = {}
+    for word in words:
+        key, eq, value = word.partition("=")
+        if not eq or not key:
+            raise CompareError(f"{word!r}: expected key=value with key one of: {', '.join(KEYS)}")
+        if key not in KEYS:
+            raise CompareError(f"unknown key {key!r}; expected one of: {', '.join(KEYS)}")
+        values[key] = value
+    return values
+
+
+def _seeds(text: str) -> list[int]:
+    seeds: list[int] = []
+    for part in text.split(","):
+        lo, dash, hi = part.strip().partition("-")
+        try:
+            span = range(int(lo), int(hi) + 1) if dash else [int(lo)]
+        except ValueError:
+            raise CompareError(f"seeds={text!r}: expected seeds >= 0 like 0,1,2 or 0-4") from None
+        seeds += list(span)
+    if not seeds or min(seeds) < 0:
+        raise CompareError(f"seeds={text!r}: expected seeds >= 0 like 0,1,2 or 0-4")
+    if len(set(seeds)) != len(seeds):
+        raise CompareError(f"seeds={text!r}: a seed is listed twice")
+    return seeds
+
+
+def _methods(text: str | None) -> list[str]:
+    names = list(METHODS) if text is None else [m.strip() for m in text.split(",") if m.strip()]
+    if not names:
+        raise CompareError(f"methods={text!r}: expected one or more of: {', '.join(METHODS)}")
+    for name in names:
+        if name not in METHODS:
+            raise CompareError(f"methods: unknown method {name!r}; expected one or more of: {', '.join(METHODS)}")
+        need = METHODS[name].needs
+        if need and importlib.util.find_spec(need) is None:
+            raise CompareError(f"method {name!r} needs the {need!r} package: pip install 'torchgrow[baselines]'")
+    if len(set(names)) != len(names):
+        raise CompareError(f"methods={text!r}: a method is listed twice")
+    return names
+
+
+def plan(words: list[str], *, quick: bool = False) -> Plan:
+    """Check every setting (and load the task) before anything runs."""
+    values = {**(QUICK if quick else {}), **_words(words)}
+    if "task" not in values:
+        raise CompareError(f"task=NAME is required; expected one of: {', '.join(TASKS)}")
+    name = values["task"]
+    if name not in TASKS:
+        raise CompareError(f"task={name!r}: unknown task; expected one of: {', '.join(TASKS)}")
+    methods = _methods(values.get("methods"))
+    seeds = _seeds(values.get("seeds", DEFAULT_SEEDS))
+    out = Path(values.get("out", f"runs/compare/{name}"))
+    taken = [out / f for f in OUTPUTS if (out / f).exists()]
+    if taken:
+        raise CompareError(f"{taken[0]} already exists: choose a new out=DIR (nothing is overwritten)")
+    if out.exists() and not out.is_dir():
+        raise CompareError(f"out={out}: exists and is not a directory")
+    overrides = [f"device={values['device']}"] if "device" in values else []
+    try:
+        task = load_task(name, overrides=overrides)
+    except ConfigError as err:
+        raise CompareError(str(err)) from None
+    budget_text = values.get("budget")
+    if budget_text is None:
+        budget = task.plan_budget
+    else:
+        try:
+            budget = int(budget_text)
+        except ValueError:
+            raise CompareError(f"budget={budget_text!r}: expected a whole number of evaluations >= 1") from None
+        if budget < 1:
+            raise CompareError(f"budget={budget}: expected a whole number of evaluations >= 1")
+    for m in methods:
+        first = METHODS[m].first_batch(task)
+        if budget < first:
+            raise CompareError(f"budget={budget}: method {m!r} evaluates {first} candidates in its first generation")
+    return Plan(task, methods, seeds, budget, out)
+
+
+def compare(p: Plan, *, stream: TextIO | None = None) -> list[BaselineResult]:
+    """Run every method on every seed of ``p``, printing one line per run."""
+    out = stream or sys.stdout
+    results = []
+    for method in p.methods:
+        for seed in p.seeds:
+            r = METHODS[method](p.task, seed=seed, budget=p.budget)
+            reached = r.evals_to_reached
+            print(
+                f"{p.task.name} {method} seed {seed}: best {r.best_fitness:g} / {r.max_fitness:g} "
+                f"after {r.evaluations} evaluations, 95% "
+                f"{'not reached' if reached is None else f'at {reached}'}, {r.neurons} neurons, {r.wall_s:.1f} s",
+                file=out,
+                flush=True,
+            )
+            results.append(r)
+    return results
+
+
+def write(p: Plan, results: list[BaselineResult], *, command: str) -> list[Path]:
+    """Write the four output files into ``p.out``."""
+    p.out.mkdir(parents=True, exist_ok=True)
+    paths = [p.out / name for name in OUTPUTS]
+    descriptions = {m: METHODS[m].description for m in p.methods}
+    atomic_write_text(paths[0], runs_csv(results))
+    atomic_write_text(paths[1], curves_csv(results))
+    atomic_write_text(
+        paths[2],
+        markdown(
+            results,
+            task=p.task.name,
+            description=TASKS[p.task.name],
+            descriptions=descriptions,
+            command=command,
+            device=p.task.settings.device,
+        ),
+    )
+    title = f"{p.task.name}: best fitness against evaluations, median and range over seeds {p.seeds}"
+    save_figure(comparison_figure(results, title=title), paths[3])
+    return paths
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="torchgrow-compare",
+        description="Run growth, fixed-topology ES, CMA-ES and NEAT on one task with one budget (CSV, markdown, PNG).",
+        epilog=f"keys: {', '.join(KEYS)}; tasks: {', '.join(TASKS)}; methods: {', '.join(METHODS)}",
+    )
+    p.add_argument("settings", nargs="*", metavar="key=value", help="e.g. task=biped_walk seeds=0-4 budget=92100")
+    p.add_argument("--quick", action="store_true", help="smoke run: seeds 0,1 and budget 2100 unless given")
+    return p
+
+
+def run(argv: list[str] | None = None, *, stream: TextIO | None = None) -> int:
+    """Run the command on ``argv``; return the exit status (0, or 2 after a one-line error)."""
+    out = stream or sys.stdout
+    argv = sys.argv[1:] if argv is None else argv
+    args = _parser().parse_args(argv)
+    try:
+        p = plan(args.settings, quick=args.quick)
+    except CompareError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    print(
+        f"compare on {p.task.name}: methods {', '.join(p.methods)}; seeds {p.seeds}; budget {p.budget} "
+        f"evaluations; max fitness {p.task.max_fitness:g}; out {p.out}",
+        file=out,
+        flush=True,
+    )
+    results = compare(p, stream=out)
+    command = "python scripts/compare.py " + " ".join(shlex.quote(a) for a in argv)
+    for path in write(p, results, command=command.strip()):
+        print(f"wrote {path}", file=out)
+    return 0
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Console entry point: exit with ``run``'s status."""
+    sys.exit(run(argv))
+
+
+if __name__ == "__main__":
+    main()
