@@ -11,7 +11,7 @@ from pathlib import Path
 import matplotlib.image as mpimg
 import pytest
 
-from torchgrow.baselines import METHODS
+from torchgrow.baselines import DEFAULT_METHODS
 from torchgrow.cli.compare import OUTPUTS, run
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -39,7 +39,7 @@ def quick(tmp_path_factory) -> Path:
 
 def test_quick_run_writes_one_csv_row_per_method_and_seed(quick):
     rows = list(csv.DictReader(io.StringIO((quick / "compare.csv").read_text())))
-    assert [(r["method"], r["seed"]) for r in rows] == [(m, s) for m in METHODS for s in ("0", "1")]
+    assert [(r["method"], r["seed"]) for r in rows] == [(m, s) for m in DEFAULT_METHODS for s in ("0", "1")]
     for r in rows:
         assert 0 < int(r["evaluations"]) <= int(r["budget"]) == 2100
         assert 0 <= float(r["best_fitness"]) <= float(r["max_fitness"]) == 454.0
@@ -55,16 +55,16 @@ def test_quick_run_writes_a_markdown_table_and_a_png(quick):
     assert md.startswith("# Baselines on `biped_walk`") and "budget 2100 evaluations" in md
     table = [line for line in md.splitlines() if line.startswith("| ")]
     assert table[0].startswith("| method | network | neurons | reached 95% | evaluations to 95%")
-    assert [line.split(" | ")[0][2:] for line in table[1:]] == list(METHODS)
+    assert [line.split(" | ")[0][2:] for line in table[1:]] == list(DEFAULT_METHODS)
     assert all(line.count("|") == table[0].count("|") for line in table)
     image = mpimg.imread(quick / "compare.png")
     assert image.shape[0] > 200 and image.shape[1] > 300
 
 
-def test_an_existing_comparison_is_never_overwritten(quick):
+def test_an_existing_comparison_is_never_overwritten(quick, capsys):
     before = {name: (quick / name).read_bytes() for name in OUTPUTS}
-    proc = _script("task=biped_walk", "--quick", f"out={quick}")
-    assert proc.returncode == 2 and "compare.csv already exists" in proc.stderr
+    assert run(["task=biped_walk", "--quick", f"out={quick}"], stream=io.StringIO()) == 2
+    assert "compare.csv already exists" in capsys.readouterr().err
     assert {name: (quick / name).read_bytes() for name in OUTPUTS} == before
 
 

@@ -13,8 +13,9 @@ and returns a ``BaselineResult``:
   2n, 6.5);
 * ``cmaes``: CMA-ES on the real genes of the ``fixed_es`` network, every
   connection on (``cmaes.py``);
-* ``neat``: NEAT (neat-python) with recurrent networks, run through an adapter
-  on the same batched engine (``neat_adapter.py``).
+* ``neat``: NEAT (neat-python) with recurrent networks of its own sigmoid
+  nodes, run through an adapter on the same batched engine (``neat_adapter.py``);
+* ``neat_sadm``: the same NEAT search with SADM neurons as nodes (``neat_units.py``).
 
 The peers ``cma`` and ``neat-python`` are the optional extra ``baselines``.
 """
@@ -79,14 +80,24 @@ METHODS: dict[str, Method] = {
         ),
         Method(
             "neat",
-            "NEAT (neat-python), recurrent sigmoid networks",
-            run_neat,
+            "NEAT (neat-python), recurrent, its own sigmoid nodes",
+            lambda task, **kw: run_neat(task, kind="sigmoid", method="neat", **kw),
+            lambda task: NEAT_POP_SIZE,
+            needs="neat",
+        ),
+        Method(
+            "neat_sadm",
+            "NEAT (neat-python), recurrent, SADM neurons as nodes",
+            lambda task, **kw: run_neat(task, kind="sadm", method="neat_sadm", **kw),
             lambda task: NEAT_POP_SIZE,
             needs="neat",
         ),
     )
 }
 """Every method of the comparison, in the order of its tables."""
+
+DEFAULT_METHODS = ("grow", "fixed_es", "fixed_es_2n", "cmaes", "neat")
+"""The methods a comparison runs unless told otherwise (``neat_sadm`` is a supplementary run)."""
 
 
 def neurons_of(method: str, task: Task) -> int | None:
@@ -99,6 +110,7 @@ def neurons_of(method: str, task: Task) -> int | None:
 
 
 __all__ = [
+    "DEFAULT_METHODS",
     "METHODS",
     "REACHED_SHARE",
     "TASKS",

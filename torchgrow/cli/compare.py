@@ -1,7 +1,7 @@
 """``torchgrow-compare`` / ``python scripts/compare.py task=biped_walk``: growth against its peers (thesis 6.5).
 
-Runs every method of ``torchgrow.baselines.METHODS`` (growth, the fixed-topology
-ES on two network sizes, CMA-ES, NEAT) on one task with the same evaluation
+Runs the methods of ``torchgrow.baselines.METHODS`` (growth, the fixed-topology
+ES on two network sizes, CMA-ES, NEAT; NEAT with SADM nodes on request) on one task with the same evaluation
 budget and the same seeds, and writes into the output directory:
 
 * ``compare.csv``: one row per method x seed (evaluations, best fitness,
@@ -13,7 +13,8 @@ budget and the same seeds, and writes into the output directory:
 Settings are ``key=value`` words:
 
 * ``task=NAME`` (required): ``biped_walk`` or ``quadruped_trot``;
-* ``methods=a,b`` (default: all); ``seeds=0,1,2`` or ``seeds=0-4`` (default 0-4);
+* ``methods=a,b`` (default: grow, fixed_es, fixed_es_2n, cmaes, neat; ``all``
+  adds the supplementary ``neat_sadm``); ``seeds=0,1,2`` or ``seeds=0-4`` (default 0-4);
 * ``budget=N`` evaluations per run (default: the most the task's growth plan
   may use, ``Task.plan_budget``: 92100 for the biped walk, 184200 for the trot);
 * ``out=DIR`` (default ``runs/compare/<task>``); ``device=cpu|cuda``.
@@ -35,7 +36,7 @@ from pathlib import Path
 from typing import TextIO
 
 from torchgrow.atomic import atomic_write_text
-from torchgrow.baselines import METHODS, TASKS, BaselineResult, Task, load_task
+from torchgrow.baselines import DEFAULT_METHODS, METHODS, TASKS, BaselineResult, Task, load_task
 from torchgrow.baselines.figure import comparison_figure
 from torchgrow.baselines.report import curves_csv, markdown, runs_csv
 from torchgrow.config import ConfigError
@@ -91,7 +92,9 @@ def _seeds(text: str) -> list[int]:
 
 
 def _methods(text: str | None) -> list[str]:
-    names = list(METHODS) if text is None else [m.strip() for m in text.split(",") if m.strip()]
+    if text == "all":
+        return _methods(",".join(METHODS))
+    names = list(DEFAULT_METHODS) if text is None else [m.strip() for m in text.split(",") if m.strip()]
     if not names:
         raise CompareError(f"methods={text!r}: expected one or more of: {', '.join(METHODS)}")
     for name in names:
@@ -200,7 +203,7 @@ def run(argv: list[str] | None = None, *, stream: TextIO | None = None) -> int:
     """Run the command on ``argv``; return the exit status (0, or 2 after a one-line error)."""
     out = stream or sys.stdout
     argv = sys.argv[1:] if argv is None else argv
-    args = _parser().parse_args(argv)
+    args = _parser().parse_intermixed_args(argv)
     try:
         p = plan(args.settings, quick=args.quick)
     except CompareError as err:
