@@ -86,6 +86,7 @@ def run_cmaes(
     rng = np.random.default_rng(seed)
     saved = np.random.get_state()
     restarts = -1
+    stops: dict[str, int] = {}
     try:
         while rec.room_for(popsize):
             restarts += 1
@@ -108,6 +109,8 @@ def run_cmaes(
                     fitness = evaluate(spec, pop, task.body)
                     rec.record(popsize, float(fitness.max()))
                     es.tell(list(z), (-fitness.double().cpu().numpy()).tolist())
+                for reason in es.stop():
+                    stops[reason] = stops.get(reason, 0) + 1
     finally:
         np.random.set_state(saved)
     return rec.result(
@@ -117,5 +120,5 @@ def run_cmaes(
         neurons=n,
         connections=spec.n_status,
         wall_s=time.perf_counter() - t0,
-        extra={"popsize": popsize, "restarts": restarts, "genes": spec.n_real},
+        extra={"popsize": popsize, "restarts": restarts, "genes": spec.n_real, "stops": stops},
     )

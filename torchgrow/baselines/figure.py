@@ -33,7 +33,7 @@ def comparison_figure(results: Sequence[BaselineResult], *, title: str = "", poi
     budget = max(r.budget for r in results)
     top = results[0].max_fitness
     grid = np.linspace(0, budget, points)
-    fig, ax = plt.subplots(figsize=(8, 4.5), dpi=100)
+    fig, ax = plt.subplots(figsize=(10, 4.5), dpi=100)
     for k, (method, runs) in enumerate(by_method(results).items()):
         values = np.stack([best_on_grid(r.curve, grid) for r in runs])
         have = ~np.isnan(values).all(0)  # grid points after some run's first batch
@@ -49,6 +49,6 @@ def comparison_figure(results: Sequence[BaselineResult], *, title: str = "", poi
     ax.set_ylabel("best fitness so far")
     ax.set_title(title, fontsize=10)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="lower right")
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
     fig.tight_layout()
     return fig

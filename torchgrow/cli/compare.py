@@ -31,6 +31,7 @@ import argparse
 import importlib.util
 import shlex
 import sys
+import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TextIO
@@ -165,7 +166,7 @@ def compare(p: Plan, *, stream: TextIO | None = None) -> list[BaselineResult]:
     return results
 
 
-def write(p: Plan, results: list[BaselineResult], *, command: str) -> list[Path]:
+def write(p: Plan, results: list[BaselineResult], *, command: str, total_s: float | None = None) -> list[Path]:
     """Write the four output files into ``p.out``."""
     p.out.mkdir(parents=True, exist_ok=True)
     paths = [p.out / name for name in OUTPUTS]
@@ -181,6 +182,7 @@ def write(p: Plan, results: list[BaselineResult], *, command: str) -> list[Path]
             descriptions=descriptions,
             command=command,
             device=p.task.settings.device,
+            total_s=total_s,
         ),
     )
     title = f"{p.task.name}: best fitness against evaluations, median and range over seeds {p.seeds}"
@@ -215,9 +217,12 @@ def run(argv: list[str] | None = None, *, stream: TextIO | None = None) -> int:
         file=out,
         flush=True,
     )
+    t0 = time.perf_counter()
     results = compare(p, stream=out)
+    total = time.perf_counter() - t0
     command = "python scripts/compare.py " + " ".join(shlex.quote(a) for a in argv)
-    for path in write(p, results, command=command.strip()):
+    print(f"{len(results)} runs in {total / 60:.1f} minutes", file=out)
+    for path in write(p, results, command=command.strip(), total_s=total):
         print(f"wrote {path}", file=out)
     return 0
 
