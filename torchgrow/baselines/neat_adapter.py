@@ -1,0 +1,155 @@
+"""``neat`` and ``neat_sadm``: NEAT (the ``neat-python`` package), recurrent, run on torchgrow's bodies (thesis 6.5).
+
+NEAT evolves topology and weights together, starting small and adding nodes
+and connections; it is the usual peer of growth methods.  neat-python breeds
+the genomes (``feed_forward = False``: recurrent networks); this adapter turns
+every generation's genomes into one batch of dense ``Candidates`` and scores
+them all in one batched ``simulate`` call on the task's body.
+
+**Units** (``neat_units``): ``neat`` runs every node as neat-python's own
+recurrent sigmoid node, exactly as ``neat.nn.RecurrentNetwork`` does (checked
+by the tests); ``neat_sadm`` runs NEAT's search with SADM neurons (5.2) as
+nodes, to separate NEAT's algorithm from its neuron.
+
+**Inputs.**  The gait bodies have no sensors and the thesis' networks are
+self-oscillating (6.5), but a NEAT genome without inputs could never add its
+first connection (in neat-python a connection may not leave an output node).
+So the genome gets one *tonic* input fixed at 1 (McMinn's CPGs had one, 6.5)
+after the body's sensors, and starts ``full_direct``: the tonic input to every
+output and a self-connection on every output.
+
+**Outputs.**  NEAT's output nodes 0 .. A-1 drive actuators 0 .. A-1; an actuator
+fires (moves its leg back, 5.4) when its output is above 0.5, like every
+torchgrow output (the sigmoid node's output is in (0, 1), the SADM neuron's 0
+or 1).  Hidden nodes are numbered after the outputs.
+
+**Budget.**  neat-python's ``Population.run`` calls the fitness function once a
+generation; the adapter stops the run once the next generation would exceed
+the evaluation budget, and neat-python itself stops at its fitness threshold,
+the body's maximum.  Configuration: the bundled ``neat.cfg`` (neat-python's
+usual recurrent settings), filled in from the task and the unit kind.
+**Seeding.** neat-python draws from Python's ``random`` module; the adapter seeds
+it with the run's seed just before ``neat.Population`` is made and restores the
+module's previous state afterwards.
+"""
+
+from __future__ import annotations
+
+import random
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from torchgrow.baselines.neat_units import Units, units
+from torchgrow.baselines.result import BaselineResult, BudgetSpent, Recorder
+from torchgrow.baselines.task import Task
+from torchgrow.engine import simulate
+
+CONFIG_TEMPLATE = Path(__file__).with_name("neat.cfg")
+POP_SIZE = 150
+"""neat-python's usual population size (its examples')."""
+
+
+def neat_config(
+    *,
+    pop_size: int,
+    n_sensors: int,
+    n_actuators: int,
+    max_fitness: float,
+    kind: str | Units = "sigmoid",
+    template: Path | None = None,
+) -> Any:
+    """A ``neat.Config`` from the bundled template, filled in for a body and a unit kind (read from a file)."""
+    import neat
+
+    u = units(kind) if isinstance(kind, str) else kind
+    text = (
+        (template or CONFIG_TEMPLATE)
+        .read_text()
+        .format(
+            pop_size=pop_size,
+            num_inputs=n_sensors + 1,
+            num_outputs=n_actuators,
+            fitness_threshold=repr(float(max_fitness)),
+            genome_section=u.genome_type.__name__,
+            node_genes=u.node_genes,
+            weight_genes=u.weight_genes,
+        )
+    )
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "neat.cfg"
+        path.write_text(text)
+        return neat.Config(
+            u.genome_type, neat.DefaultReproduction, neat.DefaultSpeciesSet, neat.DefaultStagnation, str(path)
+        )
+
+
+def run_neat(
+    task: Task,
+    *,
+    seed: int,
+    budget: int,
+    pop_size: int = POP_SIZE,
+    kind: str = "sigmoid",
+    template: Path | None = None,
+    method: str = "neat",
+) -> BaselineResult:
+    """Evolve recurrent NEAT networks on ``task`` for ``budget`` evaluations, each generation one batch (6.5)."""
+    import neat
+
+    if pop_size < 2:
+        raise ValueError(f"pop_size={pop_size}: NEAT needs at least 2 genomes")
+    t0 = time.perf_counter()
+    body = task.body
+    u = units(kind)
+    config = neat_config(
+        pop_size=pop_size,
+        n_sensors=body.n_sensors,
+        n_actuators=body.n_actuators,
+        max_fitness=task.max_fitness,
+        kind=u,
+        template=template,
+    )
+    rec = Recorder(budget=budget, max_fitness=task.max_fitness)
+    if not rec.room_for(pop_size):
+        raise ValueError(f"budget={budget}: one NEAT generation needs {pop_size} evaluations")
+    device = torch.device(task.settings.device)
+    best: list[Any] = [None]
+
+    def fitness_function(genomes: list[tuple[int, Any]], cfg: Any) -> None:
+        if not rec.room_for(len(genomes)):
+            raise BudgetSpent(f"{rec.remaining} evaluations left, a generation needs {len(genomes)}")
+        batch = [g for _, g in genomes]
+        fitness = simulate(u.to_candidates(batch, cfg, device=device), u.model, body).fitness
+        values = fitness.double().cpu().tolist()
+        for g, f in zip(batch, values, strict=True):
+            g.fitness = f
+        top = max(range(len(batch)), key=values.__getitem__)
+        if best[0] is None or values[top] > best[0].fitness:
+            best[0] = batch[top]
+        rec.record(len(batch), values[top])
+
+    saved = random.getstate()
+    try:
+        random.seed(seed)  # neat-python < 2 has no seed argument; 2.x reseeds only when given one
+        population = neat.Population(config)
+        try:
+            population.run(fitness_function, None)
+        except BudgetSpent:
+            pass
+        species = len(population.species.species)
+    finally:
+        random.setstate(saved)
+    genome = best[0]
+    return rec.result(
+        method=method,
+        task=task.name,
+        seed=seed,
+        neurons=len(genome.nodes),
+        connections=sum(1 for cg in genome.connections.values() if cg.enabled),
+        wall_s=time.perf_counter() - t0,
+        extra={"pop_size": pop_size, "species": species, "units": u.name},
+    )
