@@ -38,6 +38,12 @@ THESIS = {
         "SADM, free placement: 1x1 mastered with 4:2 (20 of 20); 3x3 reached 20 of 40 with 4:3 (go right, go left) "
         "and stalled there through modules of 2, 3, 4 and 5 neurons",
     ),
+    "vision_sadm_drift": (
+        "8.2, Figs. 8-3 to 8-5",
+        "the thesis' SADM run (vision_sadm) stalled at 20 of 40 in 3x3; this one changes only the search "
+        "(sigma 0.5, neutral drift)",
+    ),
+    "vision_3x3": ("8.2, Fig. 8-8", "McCulloch-Pitts neurons, front placement: all 4 patterns with 4 modules of 4"),
     "vision": (
         "8.2, Figs. 8-6 to 8-9",
         "McCulloch-Pitts neurons, front placement: 3x3 mastered (all 4 patterns) with 4 modules of 4 neurons; "

@@ -25,6 +25,7 @@ from torchgrow.config import ConfigError, validate
         ("es.crossover_p", 1.5, r"es.crossover_p=1.5: must be in \[0, 1\]"),
         ("es.sigma", -1.0, "es.sigma=-1.0"),
         ("es.typo", 1, "unknown key es.typo"),
+        ("es.ties", "random", "es.ties='random': expected one of elders, children"),
         ("growth.module_sizes", [2, -1], r"growth.module_sizes\[1\]=-1: must be >= 1"),
         ("growth.generations", "many", "expected an integer"),
         ("seed", -3, "seed=-3"),

@@ -154,6 +154,26 @@ def test_tell_plus_selection_elders_win_ties():
     assert newer.parents.real[:, 0].tolist() == [12.0, 20.0]
 
 
+def test_tell_with_children_ties_a_child_takes_the_place_of_an_equal_elder():
+    es = MuPlusLambda(mu=2, lam=3, ties="children")
+    old = es.tell(None, _tagged(2), torch.tensor([5.0, 3.0]))
+    new = es.tell(old, _tagged(3, offset=10), torch.tensor([5.0, 4.0, 6.0]))
+    # 12 is best; the tie at 5 goes to child 10 (neutral drift), not the old genome 0
+    assert new.parents.real[:, 0].tolist() == [12.0, 10.0]
+    assert new.fitness.tolist() == [6.0, 5.0]
+    # a whole plateau: every child equals the elite, the children replace it
+    flat = es.tell(new, _tagged(3, offset=20), torch.tensor([6.0, 6.0, 5.0]))
+    assert flat.parents.real[:, 0].tolist() == [20.0, 21.0]
+    # a worse child never gets in
+    worse = es.tell(flat, _tagged(3, offset=30), torch.tensor([1.0, 2.0, 3.0]))
+    assert worse.parents.real[:, 0].tolist() == [20.0, 21.0]
+
+
+def test_unknown_ties_rule_is_refused():
+    with pytest.raises(ValueError, match="ties='oldest': expected one of elders, children"):
+        MuPlusLambda(ties="oldest")
+
+
 def test_tell_elite_never_gets_worse():
     es = MuPlusLambda(mu=2, lam=2)
     state = es.tell(None, _tagged(2), torch.tensor([2.0, 1.0]))

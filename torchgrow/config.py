@@ -19,7 +19,7 @@ from omegaconf import DictConfig, OmegaConf
 
 import torchgrow.schema  # noqa: F401 -- registers the config schemas with Hydra
 from torchgrow.bodies import BODIES, Body, make_body
-from torchgrow.es import MuPlusLambda
+from torchgrow.es import TIES, MuPlusLambda
 from torchgrow.neurons import NEURONS, NeuronModel
 from torchgrow.placement import PLACEMENTS, Placement
 from torchgrow.plan import CheckpointPlan, GrowthPlan
@@ -164,7 +164,10 @@ def _es(data: dict[str, Any]) -> MuPlusLambda:
         if k in data
     }
     sigma = _real("es.sigma", data.get("sigma", 0.05), low=0.0, high=math.inf)
-    return MuPlusLambda(mu=mu, lam=lam, sigma=sigma, **probs)
+    ties = data.get("ties", "elders")
+    if ties not in TIES:
+        raise ConfigError(f"es.ties={ties!r}: expected one of {', '.join(TIES)} (who wins a tie in the selection)")
+    return MuPlusLambda(mu=mu, lam=lam, sigma=sigma, ties=ties, **probs)
 
 
 def _growth(data: dict[str, Any]) -> GrowthPlan:

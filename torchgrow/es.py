@@ -6,9 +6,13 @@ bred from two parents drawn at random from that elite: with probability
 gene of a child is mutated with probability ``mutation_p`` by adding Gaussian noise
 of standard deviation ``sigma`` and then clamped to its bounds; every status gene
 is flipped with probability ``status_flip_p``.  Parents and children compete for
-the next ``mu`` places (the "plus" selection); ties keep the older genome, so the
-elite never drifts.  Thesis defaults: 100 parents, 600 children (population 700),
-crossover 0.85, mutation 0.25, sigma 0.05.
+the next ``mu`` places (the "plus" selection).  The thesis does not say who wins
+a tie; ``ties`` does: ``elders`` (the default) keeps the older genome, so the elite
+never drifts; ``children`` lets a child that equals an elder take its place, so
+on a fitness plateau the elite drifts neutrally (the usual rule of the (1+1)-ES
+and of Cartesian GP) and the search is not stuck around the genomes that first
+reached the plateau.  Thesis defaults: 100 parents, 600 children (population
+700), crossover 0.85, mutation 0.25, sigma 0.05.
 
 The thesis evolves neuron parameters and connections as two populations of
 chromosomes; we keep them as two gene blocks of one genome, bred together.
@@ -25,6 +29,9 @@ from dataclasses import dataclass
 import torch
 
 from torchgrow.genome import GenomeSpec, Population
+
+TIES = ("elders", "children")
+"""Who wins a tie in the plus selection: the older genome, or the child."""
 
 
 @dataclass(frozen=True)
@@ -52,6 +59,7 @@ class MuPlusLambda:
     sigma: float = 0.05
     status_flip_p: float = 0.05
     status_init_p: float = 0.2
+    ties: str = "elders"
 
     def __post_init__(self) -> None:
         if self.mu < 1 or self.lam < 1:
@@ -62,6 +70,8 @@ class MuPlusLambda:
                 raise ValueError(f"{name} must be in [0, 1], got {v}")
         if not self.sigma >= 0:  # also rejects NaN
             raise ValueError(f"sigma must be >= 0, got {self.sigma}")
+        if self.ties not in TIES:
+            raise ValueError(f"ties={self.ties!r}: expected one of {', '.join(TIES)}")
 
     def init(self, spec: GenomeSpec, generator: torch.Generator, device: torch.device) -> Population:
         """The first population of mu + lambda genomes; genome 0 has every connection off."""
@@ -70,12 +80,14 @@ class MuPlusLambda:
         return pop
 
     def tell(self, state: ESState | None, pop: Population, fitness: torch.Tensor) -> ESState:
-        """Select the mu best of the current parents plus ``pop`` (stable: elders win ties)."""
+        """Select the mu best of the current parents plus ``pop`` (5.3); ``ties`` says who wins a tie."""
         if fitness.shape != (len(pop),):
             raise ValueError(f"fitness has shape {tuple(fitness.shape)}, expected {(len(pop),)}")
         if state is not None:
-            pop = Population.cat([state.parents, pop])
-            fitness = torch.cat([state.fitness, fitness])
+            older_first = self.ties == "elders"
+            pops = [state.parents, pop] if older_first else [pop, state.parents]
+            fits = [state.fitness, fitness] if older_first else [fitness, state.fitness]
+            pop, fitness = Population.cat(pops), torch.cat(fits)
         order = torch.sort(fitness, descending=True, stable=True).indices[: self.mu]
         generation = 0 if state is None else state.generation + 1
         return ESState(pop.take(order), fitness[order], generation)

@@ -10,3 +10,4 @@ mutation_p: 0.25     # per real gene
 sigma: 0.05          # Gaussian mutation step
 status_flip_p: 0.05  # per connection status gene
 status_init_p: 0.2   # share of permitted connections present in a fresh genome
+ties: elders         # who wins a tie: elders (no drift, the default) or children (neutral drift)

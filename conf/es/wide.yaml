@@ -14,3 +14,4 @@ mutation_p: 0.25
 sigma: 0.5
 status_flip_p: 0.05
 status_init_p: 0.2
+ties: elders

@@ -61,6 +61,20 @@ def test_quick_run_writes_a_markdown_table_and_a_png(quick):
     assert image.shape[0] > 200 and image.shape[1] > 300
 
 
+def test_parallel_jobs_give_the_same_numbers_as_one_run_at_a_time(quick, tmp_path):
+    """``jobs=2`` runs each method x seed in its own worker; every run's numbers stay what they were."""
+    out = tmp_path / "parallel"
+    proc = _script("task=biped_walk", "--quick", "jobs=2", f"out={out}")
+    assert proc.returncode == 0, proc.stderr
+    assert "2 jobs" in proc.stdout and "2 runs at a time" in (out / "compare.md").read_text()
+
+    def numbers(path: Path) -> list[dict[str, str]]:
+        return [{k: v for k, v in r.items() if k != "wall_s"} for r in csv.DictReader(io.StringIO(path.read_text()))]
+
+    assert numbers(out / "compare.csv") == numbers(quick / "compare.csv")
+    assert (out / "compare_curves.csv").read_text() == (quick / "compare_curves.csv").read_text()
+
+
 def test_an_existing_comparison_is_never_overwritten(quick, capsys):
     before = {name: (quick / name).read_bytes() for name in OUTPUTS}
     assert run(["task=biped_walk", "--quick", f"out={quick}"], stream=io.StringIO()) == 2
@@ -81,6 +95,8 @@ def test_an_existing_comparison_is_never_overwritten(quick, capsys):
         (["task=biped_walk", "seeds=1,1"], "listed twice"),
         (["task=biped_walk", "colour=red"], "unknown key 'colour'"),
         (["task=biped_walk", "device=tpu"], "device='tpu'"),
+        (["task=biped_walk", "jobs=0"], "jobs='0': expected a whole number of worker processes >= 1"),
+        (["task=biped_walk", "jobs=two"], "jobs='two'"),
     ],
 )
 def test_bad_input_exits_2_with_a_one_line_message_and_writes_nothing(tmp_path, capsys, words, message):

@@ -7,12 +7,15 @@ same body (``settings.body``) with the same neuron model.
 
 Two numbers derived from the growth plan tie the methods together:
 
-* ``grown_size``: the neurons of the network the plan grows when every planned
-  module is kept (biped walk 2:2:3 = 7, quadruped trot 5:3:2:4:4:5 = 23, the
-  thesis' final networks of 6.2 and 6.3); the size of ``fixed_es``' network;
-* ``plan_budget``: the most evaluations the plan may use (every module evolved
-  for all its generations: mu + lambda, then lambda per generation); the
-  default evaluation budget of every method.
+* ``grown_size``: the neurons of the modules the plan lists (biped walk 2:2:3
+  = 7, quadruped trot 5:3:2:4:4:5 = 23, the thesis' final networks of 6.2 and
+  6.3); the size of ``fixed_es``' network.  Extra modules a plan allows past
+  its list (``max_modules``, for seeds that have not mastered the body yet) are
+  not counted: the fixed peers get the thesis' network;
+* ``plan_budget``: the evaluations of the listed modules, each evolved for all
+  its generations (mu + lambda, then lambda per generation): 92,100 for the
+  biped walk, 184,200 for the trot; the default evaluation budget of every
+  method.  Growth may run out of it before its extra modules (``max_modules``).
 
 Only single-stage tasks are supported: a fixed network cannot be deconstrained
 (5.5), so a curriculum has no fixed-topology counterpart yet.
@@ -32,8 +35,9 @@ CONF_DIR = Path(__file__).resolve().parents[2] / "conf"
 TASKS: dict[str, str] = {
     "biped_walk": "biped walk {L},{R}, 180 positions, range 1, SADM (6.2, Fig. 6-10)",
     "quadruped_trot": "quadruped trot {FL,RR},{FR,RL}, hips only, SADM (6.3, Fig. 6-13, C.1)",
+    "vision_3x3": "vision stage 2, the 3x3 block and its 4 patterns, McCulloch-Pitts neurons (8.2, Fig. 8-8)",
 }
-"""Task name (an experiment config) -> what it is.  Add the vision stage 2 task here when it exists."""
+"""Task name (an experiment config) -> what it is."""
 
 
 @dataclass(frozen=True)
@@ -55,15 +59,21 @@ class Task:
 
     @property
     def grown_size(self) -> int:
-        """Neurons of the network the growth plan grows with every module kept (6.2, 6.3)."""
+        """Neurons of the modules the growth plan lists: the thesis' final network (6.2, 6.3)."""
         plan = self.settings.growth
-        return sum(plan.size_of(k) for k in range(plan.n_modules))
+        return sum(plan.size_of(k) for k in range(self.listed_modules))
 
     @property
     def plan_budget(self) -> int:
-        """The most evaluations the growth plan may use: per module mu + lambda, then lambda a generation (5.6)."""
+        """Evaluations of the listed modules: per module mu + lambda, then lambda a generation (5.6)."""
         es, plan = self.settings.es, self.settings.growth
-        return plan.n_modules * (es.mu + es.lam + plan.generations * es.lam)
+        return self.listed_modules * (es.mu + es.lam + plan.generations * es.lam)
+
+    @property
+    def listed_modules(self) -> int:
+        """Modules the growth plan lists (all it allows when it lists none)."""
+        plan = self.settings.growth
+        return min(plan.n_modules, len(plan.module_sizes) or plan.n_modules)
 
     def with_seed(self, seed: int) -> Settings:
         """The task's settings with ``seed`` (every random draw of a run derives from it)."""

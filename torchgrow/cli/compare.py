@@ -17,7 +17,13 @@ Settings are ``key=value`` words:
   adds the supplementary ``neat_sadm``); ``seeds=0,1,2`` or ``seeds=0-4`` (default 0-4);
 * ``budget=N`` evaluations per run (default: the most the task's growth plan
   may use, ``Task.plan_budget``: 92100 for the biped walk, 184200 for the trot);
-* ``out=DIR`` (default ``runs/compare/<task>``); ``device=cpu|cuda``.
+* ``out=DIR`` (default ``runs/compare/<task>``); ``device=cpu|cuda``;
+* ``jobs=N`` (default 1): run N method x seed runs at a time, each in its own
+  worker process with one torch thread.  The batched engine's tensors are small
+  (hundreds of candidates by tens of neurons), so two single-threaded runs on
+  two cores do about twice the work of one run on both.  Every run draws only
+  from its own seeded generators, so its numbers do not depend on ``jobs``
+  (the tests check it); its ``wall_s`` is its own time in its worker.
 
 ``--quick`` is a smoke run (seeds 0 and 1, budget 2100) unless the words say
 otherwise.  A directory that already holds a ``compare.csv`` is refused: nothing
@@ -28,10 +34,13 @@ any run starts.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib.util
+import os
 import shlex
 import sys
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TextIO
@@ -44,7 +53,8 @@ from torchgrow.config import ConfigError
 from torchgrow.figures import save_figure
 
 OUTPUTS = ("compare.csv", "compare_curves.csv", "compare.md", "compare.png")
-KEYS = ("task", "methods", "seeds", "budget", "out", "device")
+KEYS = ("task", "methods", "seeds", "budget", "out", "device", "jobs")
+THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
 QUICK = {"seeds": "0,1", "budget": "2100"}
 DEFAULT_SEEDS = "0-4"
 
@@ -62,6 +72,8 @@ class Plan:
     seeds: list[int]
     budget: int
     out: Path
+    jobs: int = 1
+    overrides: tuple[str, ...] = ()
 
 
 def _words(words: list[str]) -> dict[str, str]:
@@ -144,26 +156,87 @@ def plan(words: list[str], *, quick: bool = False) -> Plan:
         first = METHODS[m].first_batch(task)
         if budget < first:
             raise CompareError(f"budget={budget}: method {m!r} evaluates {first} candidates in its first generation")
-    return Plan(task, methods, seeds, budget, out)
+    jobs_text = values.get("jobs", "1")
+    try:
+        jobs = int(jobs_text)
+    except ValueError:
+        jobs = 0
+    if jobs < 1:
+        raise CompareError(f"jobs={jobs_text!r}: expected a whole number of worker processes >= 1")
+    return Plan(task, methods, seeds, budget, out, jobs, tuple(overrides))
+
+
+def _line(r: BaselineResult) -> str:
+    reached = r.evals_to_reached
+    return (
+        f"{r.task} {r.method} seed {r.seed}: best {r.best_fitness:g} / {r.max_fitness:g} "
+        f"after {r.evaluations} evaluations, 95% "
+        f"{'not reached' if reached is None else f'at {reached}'}, {r.neurons} neurons, {r.wall_s:.1f} s"
+    )
+
+
+_WORKER_TASK: Task | None = None
+
+
+def _worker_init(name: str, overrides: tuple[str, ...]) -> None:
+    """A worker process: one torch thread, and the task composed once."""
+    import torch
+
+    global _WORKER_TASK
+    torch.set_num_threads(1)
+    _WORKER_TASK = load_task(name, overrides=list(overrides))
+
+
+def _worker_run(method: str, seed: int, budget: int) -> BaselineResult:
+    assert _WORKER_TASK is not None
+    return METHODS[method](_WORKER_TASK, seed=seed, budget=budget)
+
+
+@contextlib.contextmanager
+def _one_thread_each() -> Iterator[None]:
+    """Spawned workers inherit one BLAS / OpenMP thread each (numpy reads these when it loads; cma uses numpy)."""
+    saved = {k: os.environ.get(k) for k in THREAD_VARIABLES}
+    os.environ.update({k: "1" for k in THREAD_VARIABLES})
+    try:
+        yield
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
 
 
 def compare(p: Plan, *, stream: TextIO | None = None) -> list[BaselineResult]:
-    """Run every method on every seed of ``p``, printing one line per run."""
+    """Run every method on every seed of ``p`` (``p.jobs`` at a time), printing one line per run (6.5)."""
     out = stream or sys.stdout
-    results = []
-    for method in p.methods:
-        for seed in p.seeds:
-            r = METHODS[method](p.task, seed=seed, budget=p.budget)
-            reached = r.evals_to_reached
-            print(
-                f"{p.task.name} {method} seed {seed}: best {r.best_fitness:g} / {r.max_fitness:g} "
-                f"after {r.evaluations} evaluations, 95% "
-                f"{'not reached' if reached is None else f'at {reached}'}, {r.neurons} neurons, {r.wall_s:.1f} s",
-                file=out,
-                flush=True,
-            )
-            results.append(r)
-    return results
+    runs = [(method, seed) for method in p.methods for seed in p.seeds]
+    if p.jobs == 1:
+        results = []
+        for method, seed in runs:
+            results.append(METHODS[method](p.task, seed=seed, budget=p.budget))
+            print(_line(results[-1]), file=out, flush=True)
+        return results
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    context = multiprocessing.get_context("spawn")  # a clean interpreter: no forked torch thread pools
+    done: dict[tuple[str, int], BaselineResult] = {}
+    with (
+        _one_thread_each(),
+        ProcessPoolExecutor(
+            max_workers=min(p.jobs, len(runs)),
+            mp_context=context,
+            initializer=_worker_init,
+            initargs=(p.task.name, p.overrides),
+        ) as pool,
+    ):
+        futures = {pool.submit(_worker_run, m, s, p.budget): (m, s) for m, s in runs}
+        for future in as_completed(futures):
+            r = future.result()
+            done[futures[future]] = r
+            print(_line(r), file=out, flush=True)
+    return [done[key] for key in runs]
 
 
 def write(p: Plan, results: list[BaselineResult], *, command: str, total_s: float | None = None) -> list[Path]:
@@ -183,6 +256,8 @@ def write(p: Plan, results: list[BaselineResult], *, command: str, total_s: floa
             command=command,
             device=p.task.settings.device,
             total_s=total_s,
+            jobs=p.jobs,
+            cores=os.cpu_count(),
         ),
     )
     title = f"{p.task.name}: best fitness against evaluations, median and range over seeds {p.seeds}"
@@ -213,7 +288,7 @@ def run(argv: list[str] | None = None, *, stream: TextIO | None = None) -> int:
         return 2
     print(
         f"compare on {p.task.name}: methods {', '.join(p.methods)}; seeds {p.seeds}; budget {p.budget} "
-        f"evaluations; max fitness {p.task.max_fitness:g}; out {p.out}",
+        f"evaluations; max fitness {p.task.max_fitness:g}; {p.jobs} job{'s' if p.jobs > 1 else ''}; out {p.out}",
         file=out,
         flush=True,
     )
