@@ -26,7 +26,7 @@ THESIS_FIGURE = {  # absolute, or share of max
     "placement_rear_then_front": 450.0 / 480.0,
     "integration": 1997.0,
 }
-EVERY_STAGE = {"vision"}  # 8.2: every pattern of every stage mastered
+EVERY_STAGE = {"vision", "vision_sadm_drift"}  # 8.2: every pattern of every stage mastered (median)
 STALLS = {"vision_sadm": 1}  # 8.2: SADM masters stage 1 but stalls in stage 2 (index 1), the thesis' finding
 
 

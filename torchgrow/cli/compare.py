@@ -12,11 +12,12 @@ budget and the same seeds, and writes into the output directory:
 
 Settings are ``key=value`` words:
 
-* ``task=NAME`` (required): ``biped_walk`` or ``quadruped_trot``;
+* ``task=NAME`` (required): ``biped_walk``, ``quadruped_trot`` or ``vision_3x3``;
 * ``methods=a,b`` (default: grow, fixed_es, fixed_es_2n, cmaes, neat; ``all``
   adds the supplementary ``neat_sadm``); ``seeds=0,1,2`` or ``seeds=0-4`` (default 0-4);
-* ``budget=N`` evaluations per run (default: the most the task's growth plan
-  may use, ``Task.plan_budget``: 92100 for the biped walk, 184200 for the trot);
+* ``budget=N`` evaluations per run (default: what the modules the task's plan
+  lists may use, ``Task.plan_budget``: 92100 for the biped walk, 184200 for
+  the trot, 242800 for the vision task);
 * ``out=DIR`` (default ``runs/compare/<task>``); ``device=cpu|cuda``;
 * ``jobs=N`` (default 1): run N method x seed runs at a time, each in its own
   worker process with one torch thread.  The batched engine's tensors are small
@@ -232,10 +233,14 @@ def compare(p: Plan, *, stream: TextIO | None = None) -> list[BaselineResult]:
         ) as pool,
     ):
         futures = {pool.submit(_worker_run, m, s, p.budget): (m, s) for m, s in runs}
-        for future in as_completed(futures):
-            r = future.result()
-            done[futures[future]] = r
-            print(_line(r), file=out, flush=True)
+        try:
+            for future in as_completed(futures):
+                r = future.result()
+                done[futures[future]] = r
+                print(_line(r), file=out, flush=True)
+        except BaseException:  # a failed run (or Ctrl-C) stops the comparison: no queued run starts
+            pool.shutdown(wait=False, cancel_futures=True)
+            raise
     return [done[key] for key in runs]
 
 

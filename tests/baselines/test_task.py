@@ -1,0 +1,39 @@
+"""The comparison's tasks: the fixed peers' size and the budget follow the modules a plan lists; the vision task runs."""
+
+from __future__ import annotations
+
+import pytest
+
+from torchgrow.baselines import DEFAULT_METHODS, METHODS, TASKS, load_task
+
+
+def test_the_trot_keeps_the_thesis_network_and_budget_although_it_may_grow_more_modules():
+    task = load_task("quadruped_trot")
+    plan, es = task.settings.growth, task.settings.es
+    assert plan.n_modules == 10 and list(plan.module_sizes) == [5, 3, 2, 4, 4, 5]  # up to 4 extra modules
+    assert task.grown_size == 23  # the thesis' 5:3:2:4:4:5 (6.3), not the 39 of all 10 modules
+    assert task.plan_budget == 6 * (es.mu + es.lam + plan.generations * es.lam) == 184_200
+
+
+def test_biped_walk_budget_is_its_three_modules():
+    task = load_task("biped_walk")
+    assert (task.grown_size, task.plan_budget) == (7, 92_100)
+
+
+def test_vision_task_is_stage_2_of_the_vision_system():
+    task = load_task("vision_3x3")
+    body = task.body
+    assert "vision_3x3" in TASKS
+    assert (body.name, body.grid, body.n_sensors, body.n_actuators, body.n_patterns) == ("vision", 3, 9, 4, 4)
+    assert task.max_fitness == 40.0
+    assert task.settings.neuron.name == "mp" and task.settings.placement.name == "front"
+    assert (task.grown_size, task.plan_budget) == (16, 4 * (700 + 100 * 600))
+
+
+@pytest.mark.parametrize("method", DEFAULT_METHODS)
+def test_every_method_evaluates_on_the_vision_task(method):
+    task = load_task("vision_3x3", overrides=["es.mu=10", "es.lam=40", "growth.generations=3"])
+    r = METHODS[method](task, seed=0, budget=1500)
+    assert 0 < r.evaluations <= 1500 and r.max_fitness == 40.0
+    assert r.best_fitness in (0.0, 10.0, 20.0, 30.0, 40.0)  # 10 per pattern whose whole leg pattern is right
+    assert r.best_fitness >= 10.0  # every method answers at least one pattern right within the budget
