@@ -1,4 +1,4 @@
-"""The comparison's tasks: the fixed peers' size and the budget follow the modules a plan lists; the vision task runs."""
+"""The comparison's tasks: fixed peers and budget follow the modules a plan lists; the vision task runs."""
 
 from __future__ import annotations
 
