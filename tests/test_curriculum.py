@@ -113,3 +113,23 @@ def test_every_experiment_config_composes_and_grows_on_a_tiny_budget(name):
     result = grow_network(settings)
     assert len(result.stages) == len(settings.stages) >= 1
     assert result.network.outputs and len(result.network.outputs) == settings.stages[-1].body.n_actuators
+
+
+def test_a_stage_may_run_its_own_es_merged_onto_the_runs():
+    stages = [TWO_STAGES[0], {**TWO_STAGES[1], "es": {"lam": 20, "sigma": 0.5, "ties": "children"}}]
+    settings = _settings(stages)
+    assert settings.stages[0].es is None and settings.for_stage(0).es == settings.es
+    own = settings.for_stage(1).es
+    assert (own.mu, own.lam, own.sigma, own.ties) == (10, 20, 0.5, "children")  # mu from the run's es
+    result = grow_network(settings)
+    for m in result.modules:  # mu + lambda first, then lambda a generation, each stage with its own lambda
+        lam = 40 if m.stage == 0 else 20
+        assert m.evaluations == 10 + lam + (m.generations - 1) * lam, m
+
+
+def test_a_stage_es_with_a_bad_value_names_the_stage():
+    stages = [TWO_STAGES[0], {**TWO_STAGES[1], "es": {"sigma": -1.0}}]
+    with pytest.raises(ConfigError, match=r"stages\[1\] \(walk_2dof\): es.sigma=-1.0"):
+        _settings(stages)
+    with pytest.raises(ConfigError, match=r"stages\[1\] \(walk_2dof\): es=0.5: expected a mapping"):
+        _settings([TWO_STAGES[0], {**TWO_STAGES[1], "es": 0.5}])

@@ -43,6 +43,8 @@ class Stage:
     (7.4, "copy and paste"); the actuators are the copies' outputs in order.
     ``init_ranges``: the stage's own initial neuron parameter ranges (``neuron``
     in the stage entry; the model stays the run's), or None for the run's.
+    ``es``: the stage's own ES (``es`` in the stage entry, merged onto the run's;
+    8.3 evolved its interface modules 1500 generations each), or None for the run's.
     """
 
     name: str
@@ -53,6 +55,7 @@ class Stage:
     source: str | None = None
     copies: int = 1
     init_ranges: dict[str, tuple[float, float]] | None = None
+    es: MuPlusLambda | None = None
 
 
 @dataclass(frozen=True)
@@ -77,10 +80,11 @@ class Settings:
     stages: tuple[Stage, ...] = ()
 
     def for_stage(self, index: int) -> Settings:
-        """The settings with stage ``index``'s body, placement and module plan."""
+        """The settings with stage ``index``'s body, placement, module plan, init ranges and ES."""
         st = self.stages[index]
         ranges = self.init_ranges if st.init_ranges is None else st.init_ranges
-        return replace(self, body=st.body, placement=st.placement, growth=st.growth, init_ranges=ranges)
+        es = self.es if st.es is None else st.es
+        return replace(self, body=st.body, placement=st.placement, growth=st.growth, init_ranges=ranges, es=es)
 
 
 def _container(cfg: DictConfig | dict, key: str) -> dict[str, Any]:
@@ -197,7 +201,13 @@ def _bool(key: str, value: Any) -> bool:
 
 
 def _stages(
-    cfg: DictConfig | dict, *, body_cfg: dict, placement: str, growth_cfg: dict, neuron_cfg: dict
+    cfg: DictConfig | dict,
+    *,
+    body_cfg: dict,
+    placement: str,
+    growth_cfg: dict,
+    neuron_cfg: dict,
+    es_cfg: dict | None = None,
 ) -> tuple[Stage, ...]:
     """The curriculum: ``stages`` entries merged onto the top-level body, placement and growth."""
     raw = cfg.get("stages")
@@ -211,7 +221,7 @@ def _stages(
         where = f"stages[{k}]"
         if not isinstance(entry, dict):
             raise ConfigError(f"{where}={entry!r}: expected a mapping with name, body, placement, growth")
-        _unknown(where, entry, {"name", "body", "placement", "growth", "isolated", "source", "copies", "neuron"})
+        _unknown(where, entry, {"name", "body", "placement", "growth", "isolated", "source", "copies", "neuron", "es"})
         name = entry.get("name", f"stage{k + 1}")
         own = dict(entry.get("body") or {})
         base = body_cfg if own.get("name", body_cfg.get("name")) == body_cfg.get("name") else {}
@@ -225,6 +235,10 @@ def _stages(
                 model, ranges = _neuron({**neuron_cfg, **entry["neuron"]})
                 if model.name != neuron_cfg.get("name"):
                     raise ConfigError(f"neuron.name={model.name!r}: a stage keeps the run's neuron model")
+            own_es = entry.get("es")
+            if own_es is not None and not isinstance(own_es, dict):
+                raise ConfigError(f"es={own_es!r}: expected a mapping of ES settings")
+            es = _es({**(es_cfg or {}), **own_es}) if own_es else None
         except ConfigError as err:
             raise ConfigError(f"{where} ({name}): {err}") from None
         source = entry.get("source")
@@ -243,7 +257,7 @@ def _stages(
                 f"{where} ({name}): its body has {body.n_actuators} actuators, fewer than the "
                 f"{out[-1].body.n_actuators} of the stage before; deconstraint only adds actuators"
             )
-        out.append(Stage(str(name), body, Placement(pl), growth, isolated, source, copies, ranges))
+        out.append(Stage(str(name), body, Placement(pl), growth, isolated, source, copies, ranges, es))
     return tuple(out)
 
 
@@ -298,6 +312,7 @@ def validate(cfg: DictConfig | dict) -> Settings:
         placement=pl["name"],
         growth_cfg=_container(cfg, "growth"),
         neuron_cfg=neuron_cfg,
+        es_cfg=_container(cfg, "es"),
     )
     first = stages[0]
     return Settings(

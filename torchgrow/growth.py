@@ -336,10 +336,10 @@ def grow_network(
         else:
             assert spec is not None
             cur = state.current
-            children = settings.es.ask(cur.es, spec, generator)
+            children = stage.es.ask(cur.es, spec, generator)
             where = f"module {cur.index + 1}, generation {cur.generations + 1}"
             fitness = _evaluate(spec, children, body, where)
-            cur.es = settings.es.tell(cur.es, children, fitness)
+            cur.es = stage.es.tell(cur.es, children, fitness)
             cur.generations += 1
             cur.evaluations += len(children)
             cur.stale = 0 if cur.es.best_fitness > cur.best else cur.stale + 1
