@@ -10,10 +10,6 @@
 # the interface into the earlier networks. Fitness: 1 per output neuron per step that
 # relays the selected gait, 500 steps, both gaits: maximum 2000. Thesis: 2:4:3:5:2 -> 1997,
 # 1500 generations per module (here at most 300: every interface step sweeps its modules).
-# The three networks grow with the thesis' ES; the interface with its operators, sigma 0.5
-# and neutral drift (its own `es`): with the thesis' sigma 0.05 and elders winning ties, 3 of
-# 5 seeds stalled at 1881-1995 (a 2-neuron first module relays all but one gait-output case;
-# the later modules must learn a strong, exact correction for it, docs/reuse.md).
 defaults:
   - override /body: vision
   - override /neuron: sadm
@@ -39,4 +35,3 @@ stages:
     isolated: true
     body: {name: integration, select: vision, gaits: [walk, jump], select_patterns: [walk, retreat]}
     growth: {module_sizes: [2, 4, 3, 5, 2], patience: 3, generations: 300}
-    es: {sigma: 0.5, ties: children}
