@@ -9,7 +9,7 @@
 # vision input selects which gait reaches the 2 output neurons. No connection runs from
 # the interface into the earlier networks. Fitness: 1 per output neuron per step that
 # relays the selected gait, 500 steps, both gaits: maximum 2000. Thesis: 2:4:3:5:2 -> 1997,
-# 1500 generations per module (here at most 300: every interface step sweeps its modules).
+# 1500 generations per module, as here (with 300, seeds 0-4 gave 1932, 2000, 1995, 1881, 2000).
 defaults:
   - override /body: vision
   - override /neuron: sadm
@@ -34,4 +34,4 @@ stages:
   - name: interface
     isolated: true
     body: {name: integration, select: vision, gaits: [walk, jump], select_patterns: [walk, retreat]}
-    growth: {module_sizes: [2, 4, 3, 5, 2], patience: 3, generations: 300}
+    growth: {module_sizes: [2, 4, 3, 5, 2], patience: 3, generations: 1500}
