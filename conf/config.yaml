@@ -24,6 +24,7 @@ growth:
   generations: 50           # generations per module at most (6.5)
   patience: 2               # stop after this many modules in a row bring no gain
   module_patience: null     # stop a module after this many generations without gain
+  restarts: 0               # start a stalled module's ES afresh this many more times (keeps the best)
 
 hydra:
   run:

@@ -28,6 +28,7 @@ from torchgrow.config import ConfigError, validate
         ("es.ties", "random", "es.ties='random': expected one of elders, children"),
         ("growth.module_sizes", [2, -1], r"growth.module_sizes\[1\]=-1: must be >= 1"),
         ("growth.generations", "many", "expected an integer"),
+        ("growth.restarts", -1, "growth.restarts=-1: must be >= 0"),
         ("seed", -3, "seed=-3"),
         ("device", "tpu", "device='tpu'"),
     ],

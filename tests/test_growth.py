@@ -108,3 +108,52 @@ def test_a_fractional_maximum_is_reached_up_to_float32_rounding():
     assert as_float32 < trot_max and at_maximum(as_float32, trot_max)
     assert at_maximum(trot_max, trot_max) and at_maximum(455.0, trot_max)
     assert not at_maximum(454.5, trot_max) and not at_maximum(271.99, 272.0)
+
+
+def test_restarts_start_afresh_and_keep_the_best_attempt(tiny_settings):
+    base = {"growth.module_sizes": [2], "growth.generations": 2, "body.gait": "jump"}
+    single = grow_network(tiny_settings(**base))
+    restarted = grow_network(tiny_settings(**base, **{"growth.restarts": 3}))
+    (one,), (many,) = single.modules, restarted.modules
+    assert one.attempts == 1 and many.attempts == 4
+    # every attempt: a fresh population (generation 0) and 2 generations of 40 children
+    assert many.generations == 4 * 3 and many.evaluations == 4 * (50 + 2 * 40)
+    # the first attempt draws exactly what the single run drew, so the best can only rise
+    assert many.best_fitness >= one.best_fitness
+    assert restarted.best_fitness == many.best_fitness
+    frozen = restarted.network.growth_modules[0]
+    from torchgrow.engine import simulate_network
+
+    body = tiny_settings(**base).body
+    assert float(simulate_network(restarted.network, body).fitness[0]) == many.best_fitness
+    assert frozen.size == 2
+
+
+def test_restarts_stop_at_the_maximum(tiny_settings):
+    # a 5-step episode is mastered by the first population: no restart is spent
+    result = grow_network(tiny_settings(**{"body.steps": 5, "growth.restarts": 4}))
+    assert [m.attempts for m in result.modules] == [1]
+
+
+def test_restarts_resume_exactly_from_a_checkpoint_inside_a_later_attempt(tiny_settings):
+    import io
+
+    from torchgrow.checkpoint import _state_from_dict, _state_to_dict
+
+    settings = tiny_settings(**{"growth.module_sizes": [2, 2], "growth.generations": 2, "growth.restarts": 2})
+    saved = []
+
+    def on_checkpoint(state, generator):
+        cur = state.current
+        if cur is not None and cur.attempt == 1 and cur.held is not None and not saved:
+            buf = io.BytesIO()
+            torch.save({"state": _state_to_dict(state), "rng": generator.get_state()}, buf)
+            saved.append(buf.getvalue())
+
+    full = grow_network(settings, on_checkpoint=on_checkpoint, checkpoint_every=1)
+    assert saved, "no checkpoint was taken inside a second attempt"
+    data = torch.load(io.BytesIO(saved[0]), weights_only=True)
+    resumed = grow_network(settings, resume=(_state_from_dict(data["state"], "cpu"), data["rng"]))
+    assert json.dumps(network_to_dict(resumed.network)) == json.dumps(network_to_dict(full.network))
+    untimed = [{k: v for k, v in vars(m).items() if k != "wall_s"} for m in full.modules]
+    assert [{k: v for k, v in vars(m).items() if k != "wall_s"} for m in resumed.modules] == untimed

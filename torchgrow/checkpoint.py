@@ -49,6 +49,20 @@ class Checkpoint:
     sequence: int
 
 
+def _elite_to_dict(es: ESState) -> dict[str, Any]:
+    return {
+        "real": es.parents.real.cpu(),
+        "status": es.parents.status.cpu(),
+        "fitness": es.fitness.cpu(),
+        "es_generation": es.generation,
+    }
+
+
+def _elite_from_dict(data: dict[str, Any], device: str) -> ESState:
+    population = Population(data["real"].to(device), data["status"].to(device))
+    return ESState(population, data["fitness"].to(device), data["es_generation"])
+
+
 def _state_to_dict(state: GrowthState) -> dict[str, Any]:
     cur = state.current
     current = None
@@ -61,10 +75,10 @@ def _state_to_dict(state: GrowthState) -> dict[str, Any]:
             "stale": cur.stale,
             "best": cur.best,
             "wall_s": cur.wall_s,
-            "real": cur.es.parents.real.cpu(),
-            "status": cur.es.parents.status.cpu(),
-            "fitness": cur.es.fitness.cpu(),
-            "es_generation": cur.es.generation,
+            **_elite_to_dict(cur.es),
+            "attempt": cur.attempt,
+            "attempt_start": cur.attempt_start,
+            "held": None if cur.held is None else _elite_to_dict(cur.held),
         }
     return {
         "network": network_to_dict(state.network),
@@ -100,20 +114,19 @@ def _state_from_dict(data: dict[str, Any], device: str) -> GrowthState:
     )
     cur = data["current"]
     if cur is not None:
-        es = ESState(
-            Population(cur["real"].to(device), cur["status"].to(device)),
-            cur["fitness"].to(device),
-            cur["es_generation"],
-        )
+        held = cur.get("held")
         state.current = ModuleProgress(
             index=cur["index"],
             size=cur["size"],
-            es=es,
+            es=_elite_from_dict(cur, device),
             generations=cur["generations"],
             evaluations=cur["evaluations"],
             stale=cur["stale"],
             best=cur["best"],
             wall_s=cur["wall_s"],
+            attempt=cur.get("attempt", 0),
+            attempt_start=cur.get("attempt_start", 0),
+            held=None if held is None else _elite_from_dict(held, device),
         )
     return state
 

@@ -3,7 +3,10 @@
 1. Start with an empty network on the body.
 2. Add a module of the next planned size; evolve only it with the (mu + lambda)
    ES for up to ``generations`` generations, or until the body's maximum fitness
-   is reached (or, with ``module_patience``, until it stops improving).
+   is reached (or, with ``module_patience``, until it stops improving).  With
+   ``restarts``, an attempt that ends below the maximum is followed by a fresh
+   one from a new random population, up to ``restarts`` more; the module keeps
+   the best genome of all its attempts.
 3. Freeze it.  If it raised the best fitness, growth goes on; after ``patience``
    modules in a row without gain, or at the maximum, or at the end of the plan,
    growth stops.
@@ -55,6 +58,7 @@ class ModuleRecord:
     kept: bool
     wall_s: float
     stage: int = 0
+    attempts: int = 1
 
 
 @dataclass
@@ -82,6 +86,15 @@ class ModuleProgress:
     stale: int = 0
     best: float = -float("inf")
     wall_s: float = 0.0
+    attempt: int = 0
+    attempt_start: int = 0
+    held: ESState | None = None
+
+    def best_state(self) -> ESState:
+        """The elite of the best attempt so far (an earlier attempt wins a tie)."""
+        if self.held is not None and self.held.best_fitness >= self.es.best_fitness:
+            return self.held
+        return self.es
 
 
 @dataclass
@@ -168,26 +181,60 @@ def _spec(state: GrowthState, settings: Settings, size: int, body: Body) -> Geno
     return spec.with_init(settings.init_ranges)
 
 
-def _module_finished(cur: ModuleProgress, settings: Settings, body: Body) -> bool:
+def _attempt_over(cur: ModuleProgress, settings: Settings, body: Body) -> bool:
     plan = settings.growth
-    if cur.generations >= plan.generations or at_maximum(cur.es.best_fitness, body.max_fitness):
+    if cur.generations - cur.attempt_start >= plan.generations or at_maximum(cur.es.best_fitness, body.max_fitness):
         return True
     return plan.module_patience is not None and cur.stale >= plan.module_patience
+
+
+def _module_finished(cur: ModuleProgress, settings: Settings, body: Body) -> bool:
+    if not _attempt_over(cur, settings, body):
+        return False
+    return cur.attempt >= settings.growth.restarts or at_maximum(cur.es.best_fitness, body.max_fitness)
+
+
+def _restart_module(
+    cur: ModuleProgress, spec: GenomeSpec, settings: Settings, body: Body, generator: torch.Generator
+) -> tuple[Population, torch.Tensor]:
+    """Start the module's ES afresh (``growth.restarts``), holding the best elite so far aside.
+
+    The new population's evaluation counts as one generation of the module.
+    """
+    cur.held = cur.best_state()
+    pop = settings.es.init(spec, generator, torch.device(settings.device))
+    cur.attempt += 1
+    cur.generations += 1
+    cur.attempt_start = cur.generations
+    fitness = _evaluate(spec, pop, body, f"module {cur.index + 1}, attempt {cur.attempt + 1}, generation 0")
+    cur.es = settings.es.tell(None, pop, fitness)
+    cur.evaluations += len(pop)
+    cur.stale, cur.best = 0, cur.es.best_fitness
+    return pop, fitness
 
 
 def _finish_module(state: GrowthState, spec: GenomeSpec) -> ModuleRecord:
     cur = state.current
     assert cur is not None
-    best = cur.es.best_fitness
+    elite = cur.best_state()
+    best = elite.best_fitness
     kept = best >= state.best_fitness or not state.network.growth_modules
     if kept:
-        state.network.add_module(spec.to_module(cur.es.parents, 0).freeze(), outputs=spec.outputs)
+        state.network.add_module(spec.to_module(elite.parents, 0).freeze(), outputs=spec.outputs)
     state.no_gain = 0 if best > state.best_fitness else state.no_gain + 1
     state.best_fitness = max(state.best_fitness, best)
     state.generations += cur.generations + 1
     state.evaluations += cur.evaluations
     record = ModuleRecord(
-        cur.index + 1, cur.size, best, cur.generations + 1, cur.evaluations, kept, cur.wall_s, state.stage
+        cur.index + 1,
+        cur.size,
+        best,
+        cur.generations + 1,
+        cur.evaluations,
+        kept,
+        cur.wall_s,
+        state.stage,
+        cur.attempt + 1,
     )
     state.modules.append(record)
     state.current = None
@@ -333,6 +380,10 @@ def grow_network(
             if on_checkpoint:
                 on_checkpoint(state, generator)
             continue
+        elif _attempt_over(state.current, stage, body):
+            assert spec is not None
+            pop, fitness = _restart_module(state.current, spec, stage, body, generator)
+            evals = len(pop)
         else:
             assert spec is not None
             cur = state.current

@@ -20,6 +20,10 @@ class GrowthPlan:
     placement (8.2: "connections to other modules are determined by the EA");
     by default only ``free`` placement lets a later module hear them.
     ``max_modules: 0`` grows nothing (a stage that only loads or pastes a network).
+    ``restarts``: how many more times a module's ES starts afresh from a new random
+    population when an attempt ends (its ``generations`` spent, or ``module_patience``
+    generations without gain) below the body's maximum; the module keeps the best
+    genome of all its attempts.  0 (the default) is the thesis' single run per module.
     """
 
     module_sizes: tuple[int, ...] = (2, 2, 3)
@@ -28,6 +32,7 @@ class GrowthPlan:
     generations: int = 50
     patience: int = 2
     module_patience: int | None = None
+    restarts: int = 0
     full_sensors: bool = False
     hear_sensors: bool = False
 

@@ -192,6 +192,7 @@ def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO
         "module_fitness": [m.best_fitness for m in result.modules],
         "module_generations": [m.generations for m in result.modules],
         "modules_tried": [m.size for m in result.modules],
+        "module_attempts": [m.attempts for m in result.modules],
         "neurons": network.n_neurons,
         "connections": network.n_connections(),
         "generations": result.generations,
