@@ -2,11 +2,15 @@
 
 from __future__ import annotations
 
+import io
+
 import pytest
 import torch
 from omegaconf import OmegaConf
 
+from torchgrow.checkpoint import _state_from_dict, _state_to_dict
 from torchgrow.config import validate
+from torchgrow.growth import grow_network
 
 torch.set_num_threads(min(2, torch.get_num_threads()))
 
@@ -40,3 +44,21 @@ def tiny_settings():
         return validate(OmegaConf.create(tiny_config(**over)))
 
     return make
+
+
+def grow_and_resume(settings, when):
+    """Grow ``settings`` once, checkpointing in memory at the first state ``when(state)`` accepts,
+    then grow again resumed from that checkpoint; return ``(full, resumed)``."""
+    saved = []
+
+    def on_checkpoint(state, generator):
+        if not saved and when(state):
+            buf = io.BytesIO()
+            torch.save({"state": _state_to_dict(state), "rng": generator.get_state()}, buf)
+            saved.append(buf.getvalue())
+
+    full = grow_network(settings, on_checkpoint=on_checkpoint, checkpoint_every=1)
+    assert saved, "no checkpoint was taken where the test wanted one"
+    data = torch.load(io.BytesIO(saved[0]), weights_only=True)
+    resumed = grow_network(settings, resume=(_state_from_dict(data["state"], "cpu"), data["rng"]))
+    return full, resumed

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import io
 import json
 from pathlib import Path
 
@@ -12,8 +11,7 @@ from hydra import compose, initialize_config_dir
 from omegaconf import OmegaConf
 
 import torchgrow.config  # noqa: F401 -- registers the config schemas
-from tests.conftest import tiny_config
-from torchgrow.checkpoint import _state_from_dict, _state_to_dict
+from tests.conftest import grow_and_resume, tiny_config
 from torchgrow.config import ConfigError, validate
 from torchgrow.growth import grow_network
 from torchgrow.io import network_to_dict
@@ -63,18 +61,7 @@ def test_two_stage_curriculum_carries_the_frozen_network_and_wires_the_new_actua
 
 def test_resuming_inside_the_second_stage_gives_the_same_network():
     settings = _settings(**{"growth.generations": 3})
-    saved = []
-
-    def on_checkpoint(state, generator):
-        if state.stage == 1 and state.current is not None and not saved:
-            buf = io.BytesIO()
-            torch.save({"state": _state_to_dict(state), "rng": generator.get_state()}, buf)
-            saved.append(buf.getvalue())
-
-    full = grow_network(settings, on_checkpoint=on_checkpoint, checkpoint_every=1)
-    assert saved, "no checkpoint was taken inside stage 2"
-    data = torch.load(io.BytesIO(saved[0]), weights_only=True)
-    resumed = grow_network(settings, resume=(_state_from_dict(data["state"], "cpu"), data["rng"]))
+    full, resumed = grow_and_resume(settings, lambda state: state.stage == 1 and state.current is not None)
     assert json.dumps(network_to_dict(resumed.network)) == json.dumps(network_to_dict(full.network))
     untimed = [{k: v for k, v in vars(s).items() if k != "wall_s"} for s in full.stages]
     assert [{k: v for k, v in vars(s).items() if k != "wall_s"} for s in resumed.stages] == untimed

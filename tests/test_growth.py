@@ -6,7 +6,7 @@ import json
 
 import torch
 
-from tests.conftest import tiny_config
+from tests.conftest import grow_and_resume, tiny_config
 from torchgrow.growth import at_maximum, grow_network
 from torchgrow.io import network_to_dict
 
@@ -136,24 +136,12 @@ def test_restarts_stop_at_the_maximum(tiny_settings):
 
 
 def test_restarts_resume_exactly_from_a_checkpoint_inside_a_later_attempt(tiny_settings):
-    import io
-
-    from torchgrow.checkpoint import _state_from_dict, _state_to_dict
-
     settings = tiny_settings(**{"growth.module_sizes": [2, 2], "growth.generations": 2, "growth.restarts": 2})
-    saved = []
 
-    def on_checkpoint(state, generator):
-        cur = state.current
-        if cur is not None and cur.attempt == 1 and cur.held is not None and not saved:
-            buf = io.BytesIO()
-            torch.save({"state": _state_to_dict(state), "rng": generator.get_state()}, buf)
-            saved.append(buf.getvalue())
+    def in_second_attempt(state):
+        return state.current is not None and state.current.attempt == 1 and state.current.held is not None
 
-    full = grow_network(settings, on_checkpoint=on_checkpoint, checkpoint_every=1)
-    assert saved, "no checkpoint was taken inside a second attempt"
-    data = torch.load(io.BytesIO(saved[0]), weights_only=True)
-    resumed = grow_network(settings, resume=(_state_from_dict(data["state"], "cpu"), data["rng"]))
+    full, resumed = grow_and_resume(settings, in_second_attempt)
     assert json.dumps(network_to_dict(resumed.network)) == json.dumps(network_to_dict(full.network))
     untimed = [{k: v for k, v in vars(m).items() if k != "wall_s"} for m in full.modules]
     assert [{k: v for k, v in vars(m).items() if k != "wall_s"} for m in resumed.modules] == untimed

@@ -5,10 +5,9 @@
 # In both stages a module that stalls for 15 generations is started afresh up to 3
 # more times, keeping its best genome (growth.restarts). Seeds 0-4, stage 2 median:
 # 119.8 without restarts, 327.2 with them (of 436 2/3); stage 1 reaches 95% of its
-# maximum in 4 seeds instead of 3. Stage 2 still stalls: its new modules must drive
-# the frozen hips from their range-1 shuffle (45-47) into range 2 (63-117), and when
-# one leg starts its stroke a few steps later than the others the ES settles with
-# the three leading legs at the band's edge (63-64) and the late one just outside.
+# maximum in 4 seeds instead of 3. Stage 2 still stalls in 4 seeds: its new modules
+# do drive the frozen hips from their range-1 shuffle (45-47) into range 2 (63-117),
+# but one or two legs keep a lift neuron out of step with their stroke (docs/results.md).
 defaults:
   - override /body: quadruped
   - override /neuron: sadm
