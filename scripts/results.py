@@ -96,7 +96,30 @@ def _es_line(run: dict) -> str:
         if own:
             name = stage.get("name", f"stage{k + 1}")
             line += f" Stage {name}: " + ", ".join(f"{key} {value}" for key, value in own.items()) + "."
-    return line
+    return line + _restarts_note(cfg)
+
+
+def _restarts_note(cfg: dict) -> str:
+    """Where the run restarts stalled modules (``growth.restarts``), per stage if stages set it."""
+
+    def note(growth: dict) -> str:
+        n = (growth or {}).get("restarts") or 0
+        if not n:
+            return ""
+        stall = growth.get("module_patience")
+        after = f" after {stall} generations without gain" if stall else " when the generations are spent"
+        return f"up to {n} restarts of a module{after}"
+
+    parts = []
+    top = note(cfg.get("growth") or {})
+    stages = [s for s in cfg.get("stages") or [] if isinstance(s, dict)]
+    for k, stage in enumerate(stages):
+        own = note(stage.get("growth") or {}) if "restarts" in (stage.get("growth") or {}) else top
+        if own:
+            parts.append(f"stage {stage.get('name', f'stage{k + 1}')}: {own}")
+    if not stages and top:
+        parts.append(top)
+    return (" Restarts: " + "; ".join(parts) + ".") if parts else ""
 
 
 def experiment_section(name: str, runs: list[dict], img_dir: Path, doc_dir: Path) -> list[str]:

@@ -81,3 +81,20 @@ def test_es_line_names_a_stage_that_runs_its_own_es(tmp_path):
     line = _results_module()._es_line({"_dir": run_dir})
     assert "sigma 0.05" in line and "ties to the elders" in line
     assert line.endswith("Stage interface: sigma 0.5, ties children.")
+
+
+def test_es_line_says_where_modules_restart(tmp_path):
+    run_dir = tmp_path / "seed0"
+    _run(run_dir, 0, 300.0, 436.0, 0.5)
+    config = run_dir / ".hydra" / "config.yaml"
+    config.write_text(
+        "es: {mu: 100, lam: 600, sigma: 0.5}\ngrowth: {restarts: 0}\n"
+        "stages:\n  - {name: a, growth: {restarts: 3, module_patience: 15}}\n  - {name: b, growth: {patience: 3}}\n"
+    )
+    line = _results_module()._es_line({"_dir": run_dir})
+    assert line.endswith(" Restarts: stage a: up to 3 restarts of a module after 15 generations without gain.")
+    config.write_text("es: {mu: 100, lam: 600}\ngrowth: {restarts: 4}\n")
+    line = _results_module()._es_line({"_dir": run_dir})
+    assert line.endswith(" Restarts: up to 4 restarts of a module when the generations are spent.")
+    config.write_text("es: {mu: 100, lam: 600}\ngrowth: {restarts: 0}\n")
+    assert "Restarts" not in _results_module()._es_line({"_dir": run_dir})
