@@ -141,6 +141,15 @@ def _module_body(state: GrowthState, settings: Settings) -> Body:
     return settings.body.for_module(state.best_fitness)
 
 
+def _first_population(
+    spec: GenomeSpec, settings: Settings, body: Body, generator: torch.Generator, where: str
+) -> tuple[Population, torch.Tensor, ESState]:
+    """A fresh random population for ``spec``, evaluated on ``body``, and its elite (5.3)."""
+    pop = settings.es.init(spec, generator, torch.device(settings.device))
+    fitness = _evaluate(spec, pop, body, where)
+    return pop, fitness, settings.es.tell(None, pop, fitness)
+
+
 def _start_module(
     state: GrowthState, settings: Settings, generator: torch.Generator
 ) -> tuple[GenomeSpec, Population, torch.Tensor, Body]:
@@ -148,9 +157,7 @@ def _start_module(
     size = settings.growth.size_of(len(state.stage_modules()))
     body = _module_body(state, settings)
     spec = _spec(state, settings, size, body)
-    pop = settings.es.init(spec, generator, torch.device(settings.device))
-    fitness = _evaluate(spec, pop, body, f"module {index + 1}, generation 0")
-    es = settings.es.tell(None, pop, fitness)
+    pop, fitness, es = _first_population(spec, settings, body, generator, f"module {index + 1}, generation 0")
     state.current = ModuleProgress(index=index, size=size, es=es, evaluations=len(pop), best=es.best_fitness)
     return spec, pop, fitness, body
 
@@ -202,12 +209,11 @@ def _restart_module(
     The new population's evaluation counts as one generation of the module.
     """
     cur.held = cur.best_state()
-    pop = settings.es.init(spec, generator, torch.device(settings.device))
     cur.attempt += 1
     cur.generations += 1
     cur.attempt_start = cur.generations
-    fitness = _evaluate(spec, pop, body, f"module {cur.index + 1}, attempt {cur.attempt + 1}, generation 0")
-    cur.es = settings.es.tell(None, pop, fitness)
+    where = f"module {cur.index + 1}, attempt {cur.attempt + 1}, generation 0"
+    pop, fitness, cur.es = _first_population(spec, settings, body, generator, where)
     cur.evaluations += len(pop)
     cur.stale, cur.best = 0, cur.es.best_fitness
     return pop, fitness
