@@ -110,15 +110,13 @@ def _restarts_note(cfg: dict) -> str:
         after = f" after {stall} generations without gain" if stall else " when the generations are spent"
         return f"up to {n} restarts of a module{after}"
 
-    parts = []
-    top = note(cfg.get("growth") or {})
+    top = cfg.get("growth") or {}
     stages = [s for s in cfg.get("stages") or [] if isinstance(s, dict)]
-    for k, stage in enumerate(stages):
-        own = note(stage.get("growth") or {}) if "restarts" in (stage.get("growth") or {}) else top
-        if own:
-            parts.append(f"stage {stage.get('name', f'stage{k + 1}')}: {own}")
-    if not stages and top:
-        parts.append(top)
+    parts = [note(top)] if not stages else []
+    for k, stage in enumerate(stages):  # a stage's growth is merged onto the run's
+        own = note({**top, **(stage.get("growth") or {})})
+        parts.append(own and f"stage {stage.get('name', f'stage{k + 1}')}: {own}")
+    parts = [p for p in parts if p]
     return (" Restarts: " + "; ".join(parts) + ".") if parts else ""
 
 

@@ -93,6 +93,12 @@ def test_es_line_says_where_modules_restart(tmp_path):
     )
     line = _results_module()._es_line({"_dir": run_dir})
     assert line.endswith(" Restarts: stage a: up to 3 restarts of a module after 15 generations without gain.")
+    config.write_text(  # a stage's growth merged onto the run's: the run's module_patience applies
+        "es: {mu: 100, lam: 600}\ngrowth: {restarts: 0, module_patience: 9}\n"
+        "stages:\n  - {name: a, growth: {restarts: 2}}\n"
+    )
+    line = _results_module()._es_line({"_dir": run_dir})
+    assert line.endswith(" Restarts: stage a: up to 2 restarts of a module after 9 generations without gain.")
     config.write_text("es: {mu: 100, lam: 600}\ngrowth: {restarts: 4}\n")
     line = _results_module()._es_line({"_dir": run_dir})
     assert line.endswith(" Restarts: up to 4 restarts of a module when the generations are spent.")
