@@ -19,6 +19,7 @@ from torchgrow.config import ConfigError, validate
         ("body.actuator", 70, "expected one of: actuator=50 range=1, actuator=180 range=1"),
         ("body.gait", "gallop", "unknown gait .gallop."),
         ("body.legs", 3, "legs=3: name the legs"),
+        ("body.lift_pulse", 2, "lift_pulse=2: expected 1"),
         ("body.wings", 2, "unexpected keyword"),
         ("placement.name", "middle", "expected one of: free, rear, front"),
         ("es.mu", 0, "es.mu=0: must be >= 1"),

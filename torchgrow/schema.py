@@ -38,6 +38,7 @@ class LeggedSchema:
     dof: int = 1
     steps: int = 500
     max_fitness: Optional[float] = None  # noqa: UP045
+    lift_pulse: int = 1
 
 
 @dataclass

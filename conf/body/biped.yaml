@@ -13,3 +13,4 @@ actuator: 180
 range: 1
 dof: 1
 steps: 500
+lift_pulse: 1     # dof 2: a +1 pulse lifts the foot, a zero pulse rests it (7.3); 0: the other way round

@@ -10,3 +10,4 @@ actuator: 180
 range: 1
 dof: 1
 steps: 500
+lift_pulse: 1     # dof 2: the pulse that lifts a foot; the thesis' quadruped (7.3) lifts on 0 (docs/architecture.md)

@@ -113,3 +113,24 @@ def test_each_lift_joint_earns_its_own_credit():
     assert score(lifts_right) == 6.0
     assert score(both_down) == 0.0  # every stroke cancelled by the other foot dragging
     assert 0.0 < score(only_left) < 6.0  # one lift right: part of the distance
+
+
+@pytest.mark.parametrize("body_name", ["biped", "quadruped"])
+def test_lift_pulse_zero_is_the_inverted_lift_command(body_name):
+    """``lift_pulse: 0`` (the quadruped of 7.3: a zero pulse lifts) scores exactly the inverted lift outputs."""
+    gen = torch.Generator().manual_seed(3)
+    one = make_body(body_name, range=2, dof=2)
+    zero = make_body(body_name, range=2, dof=2, lift_pulse=0)
+    n = len(one.legs)
+    fire = torch.rand(500, 64, 2 * n, generator=gen) < 0.6
+    inverted = fire.clone()
+    inverted[..., n:] = ~fire[..., n:]
+    assert torch.equal(zero.rollout(inverted).fitness, one.rollout(fire).fitness)
+    assert not torch.equal(zero.rollout(fire).fitness, one.rollout(fire).fitness)
+    assert zero.max_fitness == one.max_fitness
+    assert zero.settings()["lift_pulse"] == 0 and make_body(body_name, **zero.settings()).lift_pulse == 0
+
+
+def test_lift_pulse_must_be_zero_or_one():
+    with pytest.raises(ValueError, match=r"lift_pulse=2: expected 1 \(a \+1 pulse lifts the foot"):
+        make_body("quadruped", dof=2, lift_pulse=2)

@@ -16,9 +16,12 @@ can push on the ground only inside the contact range:
 
 ``dof: 1`` is one active and one passive DOF per leg (the knee folds on the
 forward swing, so the foot never drags).  ``dof: 2`` adds an active second joint
-per leg (5.4, 7.3) that lifts the foot: its output fires -> foot up for that
-step, else foot down (7.3: "a +1 pulse to lift the joint off the ground and a
-zero pulse to rest the joint on the ground").  Then a power stroke needs the
+per leg (5.4, 7.3) that lifts the foot.  ``lift_pulse`` says which pulse lifts
+it: ``1`` (the biped of 7.3: "a +1 pulse to lift the joint off the ground and a
+zero pulse to rest the joint on the ground"), so the foot is up on a step its
+output fires and down otherwise; or ``0`` (the quadruped of 7.3: "a +1 pulse to
+rest the joint on the ground and a zero pulse to lift the joint off the
+ground"), so the foot is down on a step its output fires.  Then a power stroke needs the
 foot down, and a leg that swings forward with its foot on the ground inside the
 contact range drags the body back one position (the knee no longer folds).
 Actuator outputs are ordered: the hips of the legs in order, then (2 DOF)
@@ -167,6 +170,7 @@ class LeggedBody(Body):
         dof: int = 1,
         steps: int = 500,
         max_fitness: float | None = None,
+        lift_pulse: int = 1,
     ) -> None:
         if isinstance(legs, int):
             if legs not in LEGS:
@@ -195,6 +199,12 @@ class LeggedBody(Body):
             raise ValueError(f"dof={dof}: expected 1 (active hip, passive knee) or 2 (active hip and lift)")
         if steps < 1:
             raise ValueError(f"steps must be >= 1, got {steps}")
+        if lift_pulse not in (0, 1):
+            raise ValueError(
+                f"lift_pulse={lift_pulse}: expected 1 (a +1 pulse lifts the foot, the biped of 7.3) "
+                "or 0 (a zero pulse lifts it, the quadruped of 7.3)"
+            )
+        self.lift_pulse = int(lift_pulse)
         self.actuator = ACTUATORS[(actuator, range)]
         self.actuator_name, self.range, self.dof, self.steps = actuator, range, dof, steps
         self.n_actuators = len(self.legs) * dof
@@ -237,7 +247,7 @@ class LeggedBody(Body):
             push, swing = back & (at < top), ~back & (at > 0)
             stroke = back & (at >= lo) & (at <= hi - 1)
             if lifts is not None:
-                down = ~lifts[i]
+                down = ~lifts[i] if self.lift_pulse == 1 else lifts[i]
                 push, stroke = push & down, stroke & down
                 drags.append(~back & down & (at >= lo + 1) & (at <= hi))  # foot on the ground, swung forward
             pushes.append(push)
@@ -284,6 +294,7 @@ class LeggedBody(Body):
             "actuator": self.actuator_name,
             "range": self.range,
             "dof": self.dof,
+            "lift_pulse": self.lift_pulse,
             "positions": self.actuator.positions,
             "contact": [lo, hi],
         }
@@ -300,6 +311,7 @@ class LeggedBody(Body):
             "range": self.range,
             "dof": self.dof,
             "steps": self.steps,
+            "lift_pulse": self.lift_pulse,
         }
         if self._max is not None:
             out["max_fitness"] = self._max
