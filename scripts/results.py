@@ -34,6 +34,14 @@ THESIS = {
     "quadruped_trot_2dof": ("7.3, C.4", "+ 4:3:2:1:2: 35 neurons in 11 modules"),
     "biped_jump": ("C.2", "2:2:2, 6 neurons"),
     "quadruped_pronk": ("C.2", "4:1:1:1, 7 neurons"),
+    "biped_jump_paste": (
+        "7.4 on C.2",
+        'copy and paste "may be useful" for a jump (no figure); the jump of C.2 grew 2:2:2, 6 neurons',
+    ),
+    "quadruped_pronk_paste": (
+        "7.4 on C.2",
+        'copy and paste "may be useful" for a pronk (no figure); the pronk of C.2 grew 4:1:1:1, 7 neurons',
+    ),
     "vision_sadm": (
         "8.2, Figs. 8-3 to 8-5",
         "SADM, free placement: 1x1 mastered with 4:2 (20 of 20); 3x3 reached 20 of 40 with 4:3 (go right, go left) "
