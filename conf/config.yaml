@@ -25,6 +25,7 @@ growth:
   patience: 2               # stop after this many modules in a row bring no gain
   module_patience: null     # stop a module after this many generations without gain
   restarts: 0               # start a stalled module's ES afresh this many more times (keeps the best)
+  listen_first: false       # true: a stage's first module drives no earlier neuron (8.3; for new actuators, 7.3)
 
 hydra:
   run:

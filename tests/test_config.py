@@ -30,6 +30,7 @@ from torchgrow.config import ConfigError, validate
         ("growth.module_sizes", [2, -1], r"growth.module_sizes\[1\]=-1: must be >= 1"),
         ("growth.generations", "many", "expected an integer"),
         ("growth.restarts", -1, "growth.restarts=-1: must be >= 0"),
+        ("growth.listen_first", 3, "growth.listen_first=3: expected true or false"),
         ("seed", -3, "seed=-3"),
         ("device", "tpu", "device='tpu'"),
     ],

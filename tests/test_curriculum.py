@@ -67,6 +67,21 @@ def test_resuming_inside_the_second_stage_gives_the_same_network():
     assert [{k: v for k, v in vars(s).items() if k != "wall_s"} for s in resumed.stages] == untimed
 
 
+def test_listen_first_keeps_the_new_actuators_module_from_driving_the_frozen_network():
+    """growth.listen_first (8.3): the lift module hears the frozen network, drives none of it; later ones may."""
+    stages = [TWO_STAGES[0], {**TWO_STAGES[1], "growth": {"module_sizes": [2, 1], "listen_first": True}}]
+    result = grow_network(_settings(stages))
+    assert result.stages[1].module_sizes == [2, 1]
+    mods = result.network.growth_modules
+    lift, later = mods[len(result.stages[0].module_sizes) :]
+    start = lift.start
+    assert lift.permit_out.numel() and not lift.permit_out.any()
+    assert lift.permit_in[:, : lift.n_sensors + start].all()  # free placement: it hears every earlier neuron
+    assert later.permit_out.all()  # later modules of the stage place as usual
+    plain = grow_network(_settings())
+    assert plain.network.growth_modules[len(plain.stages[0].module_sizes)].permit_out.all()
+
+
 def test_a_stage_first_module_needs_a_neuron_per_new_actuator():
     stages = [TWO_STAGES[0], {**TWO_STAGES[1], "growth": {"module_sizes": [1]}}]
     with pytest.raises(ValueError, match="2 new actuators"):

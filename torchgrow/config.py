@@ -190,6 +190,7 @@ def _growth(data: dict[str, Any]) -> GrowthPlan:
         patience=_int("growth.patience", data.get("patience", 2), low=1),
         module_patience=_int("growth.module_patience", data.get("module_patience"), low=1, allow_none=True),
         restarts=_int("growth.restarts", data.get("restarts", 0), low=0),
+        listen_first=_bool("growth.listen_first", data.get("listen_first", False)),
         full_sensors=_bool("growth.full_sensors", data.get("full_sensors", False)),
         hear_sensors=_bool("growth.hear_sensors", data.get("hear_sensors", False)),
     )

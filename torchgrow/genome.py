@@ -63,6 +63,9 @@ class GenomeSpec:
     connected to the first module"); their weights evolve, their status genes
     are ignored.  ``hear_sensors``: the module may hear every sensor whatever the
     placement (8.2: "connections to other modules are determined by the EA").
+    ``listen``: the module drives no earlier neuron (8.3: "the ES is not allowed
+    to form connections from the new module to the previously evolved networks";
+    ``GrowthPlan.listen_first``).
     """
 
     def __init__(
@@ -74,6 +77,7 @@ class GenomeSpec:
         *,
         fixed_sensors: bool = False,
         hear_sensors: bool = False,
+        listen: bool = False,
     ) -> None:
         if n < 1:
             raise ValueError(f"a module needs at least one neuron, got {n}")
@@ -103,6 +107,8 @@ class GenomeSpec:
         )
         if hear_sensors:
             self.permit_in[:, : self.n_sensors] = True
+        if listen:
+            self.permit_out[:] = False
         self.in_idx = self.permit_in.nonzero(as_tuple=True)
         self.out_idx = self.permit_out.nonzero(as_tuple=True)
         self.n_in, self.n_out = int(self.in_idx[0].numel()), int(self.out_idx[0].numel())

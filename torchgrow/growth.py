@@ -184,6 +184,7 @@ def _spec(state: GrowthState, settings: Settings, size: int, body: Body) -> Geno
         body.n_actuators,
         fixed_sensors=plan.full_sensors,
         hear_sensors=plan.hear_sensors,
+        listen=plan.listen_first and not state.stage_modules(),
     )
     return spec.with_init(settings.init_ranges)
 

@@ -24,6 +24,11 @@ class GrowthPlan:
     population when an attempt ends (its ``generations`` spent, or ``module_patience``
     generations without gain) below the body's maximum; the module keeps the best
     genome of all its attempts.  0 (the default) is the thesis' single run per module.
+    ``listen_first``: the stage's first module hears the earlier network (as its
+    placement permits) but drives none of it, so it cannot modify the frozen
+    network's behaviour (8.3: "the ES is not allowed to form connections from the
+    new module to the previously evolved networks").  Meant for the module wired
+    to a deconstrained body's new actuators (7.3); later modules place as usual.
     """
 
     module_sizes: tuple[int, ...] = (2, 2, 3)
@@ -33,6 +38,7 @@ class GrowthPlan:
     patience: int = 2
     module_patience: int | None = None
     restarts: int = 0
+    listen_first: bool = False
     full_sensors: bool = False
     hear_sensors: bool = False
 

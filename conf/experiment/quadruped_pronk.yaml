@@ -1,15 +1,21 @@
 # @package _global_
-# Thesis appendix C.2: quadruped pronk, all four legs in phase, 4:1:1:1.
-# The thesis' ES (sigma 0.05, one run per module) left every seed near the straight
-# push through the band (median 94.25 of 272, seeds 0-4). The ES here takes the wider
-# step (conf/es/wide.yaml) and a module that stalls for 20 generations is started
-# afresh up to 4 more times, keeping its best genome (growth.restarts): median 176.7.
-# Growing up to 10 modules (modules of 2) added nothing (median 176.7).
+# Thesis appendix C.2: quadruped pronk, all four legs in phase (thesis: 4:1:1:1, 7 neurons).
+# Grown as the thesis lists it (free placement, modules of 1 after the first), every
+# seed stalled with the right push rhythm on each leg but one leg a step out of phase
+# or pushed to the rear stop: median 94.25 of 272 with the thesis' ES (seeds 0-4);
+# 176.7 with sigma 0.5 (conf/es/wide.yaml) and 4 restarts of a module that stalls
+# for 20 generations (growth.restarts); 212, 181, 181 with 29 restarts (seeds 0-2).
+# Here later modules are placed in front (6.4, placement=front): each new module of 4
+# takes over the four outputs and hears only the module before it, so its neurons can
+# all follow one well-timed neuron of that module, in phase. With the same ES and
+# restarts: 269.75, 263, 271, 266, 271 (median 269.75, 99.2%), 8-12 neurons. Front
+# placement alone, with the thesis' ES and no restarts, gave median 112.1
+# (103.5, 269.25, 152.8, 100.25, 112.1).
 defaults:
   - override /body: quadruped
   - override /neuron: sadm
-  - override /placement: free
+  - override /placement: front
   - override /es: wide
 
 body: {gait: pronk, actuator: 180, range: 1, dof: 1}
-growth: {module_sizes: [4, 1, 1, 1], restarts: 4, module_patience: 20}
+growth: {module_sizes: [4, 4, 4], restarts: 4, module_patience: 20}
