@@ -104,3 +104,18 @@ def test_es_line_says_where_modules_restart(tmp_path):
     assert line.endswith(" Restarts: up to 4 restarts of a module when the generations are spent.")
     config.write_text("es: {mu: 100, lam: 600}\ngrowth: {restarts: 0}\n")
     assert "Restarts" not in _results_module()._es_line({"_dir": run_dir})
+
+
+def test_placement_line_names_each_stage_placement_and_a_listening_first_module(tmp_path):
+    run_dir = tmp_path / "seed0"
+    _run(run_dir, 0, 300.0, 436.0, 0.5)
+    config = run_dir / ".hydra" / "config.yaml"
+    config.write_text("placement: {name: front}\ngrowth: {restarts: 0}\n")
+    assert _results_module()._placement_line({"_dir": run_dir}) == "Placement: front."
+    config.write_text(
+        "placement: {name: free}\ngrowth: {listen_first: false}\n"
+        "stages:\n  - {name: a, placement: rear}\n  - {name: b, growth: {listen_first: true}}\n"
+    )
+    assert _results_module()._placement_line({"_dir": run_dir}) == (
+        "Placement: stage a: rear; stage b: free, its first module drives no earlier neuron (listen_first)."
+    )
