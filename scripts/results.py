@@ -21,6 +21,7 @@ from pathlib import Path
 
 import yaml
 
+from torchgrow.figures import save_figure
 from torchgrow.growth import at_maximum
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -157,6 +158,53 @@ def _placement_line(run: dict) -> str:
     return "Placement: " + "; ".join(_per_stage(cfg, note)) + "."
 
 
+def stage_legs(name: str, run: dict, img_dir: Path, doc_dir: Path) -> list[str]:
+    """Leg traces of the run's earlier stages (5.5): the network as each stage left it, on that stage's body.
+
+    Drawn for the leading stages that grow on the network carried so far and keep
+    its outputs (not isolated, no source or copies, no front placement) on a legged
+    body; the network is the first modules of the run's network file, and a trace
+    is drawn only if it scores the stage's recorded best fitness.  The last stage's
+    trace is the run's own ``legs.png``.
+    """
+    from omegaconf import OmegaConf
+
+    from torchgrow.config import validate
+    from torchgrow.io import load_network
+    from torchgrow.network import ModularNetwork
+    from torchgrow.run import _legs
+
+    cfg_path, net_path = run["_dir"] / ".hydra" / "config.yaml", run["_dir"] / "network.json"
+    records = run.get("stages") or []
+    if len(records) < 2 or not cfg_path.exists() or not net_path.exists():
+        return []
+    settings = validate(OmegaConf.load(cfg_path))
+    network, _ = load_network(net_path)
+    lines, count = [], 0
+    for k, (stage, record) in enumerate(zip(settings.stages[:-1], records[:-1], strict=False)):
+        carried = not (stage.isolated or stage.source or stage.copies > 1 or stage.placement.outputs_from_new)
+        if not carried or not hasattr(stage.body, "legs"):
+            break
+        count += len(record["module_sizes"])
+        if len(network.outputs) < stage.body.n_actuators or count > len(network.growth_modules):
+            break
+        part = ModularNetwork(neuron=network.neuron, n_sensors=network.n_sensors)
+        for module in network.growth_modules[:count]:
+            part.add_module(module)
+        part.outputs = list(network.outputs[: stage.body.n_actuators])
+        if any(o >= part.n_neurons for o in part.outputs):  # a later stage moved the outputs (front placement)
+            break
+        title = f"stage {stage.name}: {count} modules, {':'.join(map(str, part.module_sizes))}"
+        sim, fig = _legs(settings.for_stage(k), part, f"{title}, distance {record['best_fitness']:g}")
+        if abs(float(sim.fitness[0]) - record["best_fitness"]) > 1e-3 * max(1.0, abs(record["best_fitness"])):
+            break  # not the network the stage left: draw nothing rather than a wrong trace
+        dst = img_dir / f"{name}_legs_{stage.name}.png"
+        img_dir.mkdir(parents=True, exist_ok=True)
+        save_figure(fig, dst)
+        lines.append(f"![{name} legs, stage {stage.name} (seed {run['seed']})]({dst.relative_to(doc_dir).as_posix()})")
+    return lines
+
+
 def experiment_section(name: str, runs: list[dict], img_dir: Path, doc_dir: Path) -> list[str]:
     """Markdown lines for one experiment: a row per stage and the median run's figures."""
     where, claim = THESIS.get(name, ("", ""))
@@ -204,6 +252,7 @@ def experiment_section(name: str, runs: list[dict], img_dir: Path, doc_dir: Path
     median_run = runs[order[len(order) // 2]]
     lines += gait_section(name, median_run)
     img_dir.mkdir(parents=True, exist_ok=True)
+    lines += stage_legs(name, median_run, img_dir, doc_dir)
     for fig in ("legs.png", "fitness.png"):
         src = median_run["_dir"] / fig
         if src.exists():

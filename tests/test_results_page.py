@@ -119,3 +119,26 @@ def test_placement_line_names_each_stage_placement_and_a_listening_first_module(
     assert _results_module()._placement_line({"_dir": run_dir}) == (
         "Placement: stage a: rear; stage b: free, its first module drives no earlier neuron (listen_first)."
     )
+
+
+def test_stage_legs_draws_each_earlier_stage_of_a_real_curriculum_run(tmp_path):
+    from omegaconf import OmegaConf
+
+    from tests.conftest import tiny_config
+    from torchgrow.run import grow
+
+    cfg = tiny_config()
+    cfg["stages"] = [
+        {"name": "walk_1dof", "body": {"range": 1, "dof": 1}, "growth": {"module_sizes": [2]}},
+        {"name": "walk_2dof", "body": {"range": 2, "dof": 2}, "growth": {"module_sizes": [2]}},
+    ]
+    run_dir = tmp_path / "runs" / "biped_2dof" / "seed0"
+    summary = grow(OmegaConf.create(cfg), run_dir)
+    (run_dir / ".hydra").mkdir()
+    OmegaConf.save(OmegaConf.create(cfg), run_dir / ".hydra" / "config.yaml")
+    run = _results_module()._runs(run_dir.parent)[0]
+    lines = _results_module().stage_legs("biped_2dof", run, tmp_path / "docs" / "img", tmp_path / "docs")
+    assert lines == ["![biped_2dof legs, stage walk_1dof (seed 0)](img/biped_2dof_legs_walk_1dof.png)"]
+    assert (tmp_path / "docs" / "img" / "biped_2dof_legs_walk_1dof.png").stat().st_size > 0
+    run["stages"][0]["best_fitness"] = summary["stages"][0]["best_fitness"] + 1  # not the network stage 1 left
+    assert _results_module().stage_legs("biped_2dof", run, tmp_path / "docs" / "img", tmp_path / "docs") == []
