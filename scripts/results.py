@@ -16,11 +16,9 @@ import json
 import os
 import shutil
 import statistics
-from collections.abc import Callable
 from pathlib import Path
 
-import yaml
-
+from torchgrow.cli.run_notes import es_line, placement_line
 from torchgrow.figures import save_figure
 from torchgrow.growth import at_maximum
 
@@ -85,77 +83,6 @@ def _runs(exp_dir: Path) -> list[dict]:
         data["_dir"] = path.parent
         runs.append(data)
     return runs
-
-
-def _hydra_config(run: dict) -> dict:
-    """The run's composed Hydra config (``.hydra/config.yaml``), or {} if it was not recorded."""
-    cfg_path = run["_dir"] / ".hydra" / "config.yaml"
-    return (yaml.safe_load(cfg_path.read_text()) or {}) if cfg_path.exists() else {}
-
-
-def _es_line(run: dict) -> str:
-    """The ES the run used, from its Hydra config (``.hydra/config.yaml``), if recorded."""
-    cfg = _hydra_config(run)
-    es = cfg.get("es") or {}
-    if not es:
-        return ""
-    line = (
-        f"ES: ({es.get('mu')} + {es.get('lam')}), crossover {es.get('crossover_p')}, mutation {es.get('mutation_p')}, "
-        f"sigma {es.get('sigma')}, status flip {es.get('status_flip_p')}, status init {es.get('status_init_p')}, "
-        f"ties to the {es.get('ties', 'elders')}."
-    )
-    for k, stage in enumerate(cfg.get("stages") or []):
-        own = stage.get("es") if isinstance(stage, dict) else None
-        if own:
-            name = stage.get("name", f"stage{k + 1}")
-            line += f" Stage {name}: " + ", ".join(f"{key} {value}" for key, value in own.items()) + "."
-    return line + _restarts_note(cfg)
-
-
-def _per_stage(cfg: dict, note: Callable[[dict, dict], str]) -> list[str]:
-    """``note(growth, stage)`` for the run, or for each stage (its growth merged onto the run's), labelled."""
-    top = cfg.get("growth") or {}
-    stages = [s for s in cfg.get("stages") or [] if isinstance(s, dict)]
-    if not stages:
-        return [part for part in [note(top, {})] if part]
-    parts = []
-    for k, stage in enumerate(stages):
-        own = note({**top, **(stage.get("growth") or {})}, stage)
-        if own:
-            parts.append(f"stage {stage.get('name', f'stage{k + 1}')}: {own}")
-    return parts
-
-
-def _restarts_note(cfg: dict) -> str:
-    """Where the run restarts stalled modules (``growth.restarts``), per stage if stages set it."""
-
-    def note(growth: dict, _stage: dict) -> str:
-        n = growth.get("restarts") or 0
-        if not n:
-            return ""
-        stall = growth.get("module_patience")
-        after = f" after {stall} generations without gain" if stall else " when the generations are spent"
-        return f"up to {n} restarts of a module{after}"
-
-    parts = _per_stage(cfg, note)
-    return (" Restarts: " + "; ".join(parts) + ".") if parts else ""
-
-
-def _placement_line(run: dict) -> str:
-    """Where new modules were placed (6.4), per stage, and which first modules drive nothing (listen_first)."""
-    cfg = _hydra_config(run)
-    if not cfg:
-        return ""
-    top = cfg.get("placement") or {}
-    top = top.get("name", "free") if isinstance(top, dict) else str(top)
-
-    def note(growth: dict, stage: dict) -> str:
-        own = stage.get("placement") or top
-        where = own.get("name", top) if isinstance(own, dict) else str(own)
-        listen = growth.get("listen_first")
-        return where + (", its first module drives no earlier neuron (listen_first)" if listen else "")
-
-    return "Placement: " + "; ".join(_per_stage(cfg, note)) + "."
 
 
 def stage_legs(name: str, run: dict, img_dir: Path, doc_dir: Path) -> list[str]:
@@ -242,12 +169,9 @@ def experiment_section(name: str, runs: list[dict], img_dir: Path, doc_dir: Path
         f"{runs[0]['max_fitness']:.1f}; wall_s {_span(wall, '{:.1f}')} per run.",
         "",
     ]
-    es_line = _es_line(runs[0])
-    if es_line:
-        lines += [es_line, ""]
-    placement_line = _placement_line(runs[0])
-    if placement_line:
-        lines += [placement_line, ""]
+    for note in (es_line(runs[0]), placement_line(runs[0])):
+        if note:
+            lines += [note, ""]
     order = sorted(range(len(runs)), key=lambda i: final[i])
     median_run = runs[order[len(order) // 2]]
     lines += gait_section(name, median_run)

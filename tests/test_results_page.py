@@ -6,6 +6,8 @@ import importlib.util
 import json
 from pathlib import Path
 
+from torchgrow.cli.run_notes import es_line, placement_line
+
 ROOT = Path(__file__).resolve().parents[1]
 
 
@@ -78,7 +80,7 @@ def test_es_line_names_a_stage_that_runs_its_own_es(tmp_path):
         "es: {mu: 100, lam: 600, sigma: 0.05, ties: elders}\n"
         "stages:\n  - {name: walk}\n  - {name: interface, es: {sigma: 0.5, ties: children}}\n"
     )
-    line = _results_module()._es_line({"_dir": run_dir})
+    line = es_line({"_dir": run_dir})
     assert "sigma 0.05" in line and "ties to the elders" in line
     assert line.endswith("Stage interface: sigma 0.5, ties children.")
 
@@ -91,19 +93,19 @@ def test_es_line_says_where_modules_restart(tmp_path):
         "es: {mu: 100, lam: 600, sigma: 0.5}\ngrowth: {restarts: 0}\n"
         "stages:\n  - {name: a, growth: {restarts: 3, module_patience: 15}}\n  - {name: b, growth: {patience: 3}}\n"
     )
-    line = _results_module()._es_line({"_dir": run_dir})
+    line = es_line({"_dir": run_dir})
     assert line.endswith(" Restarts: stage a: up to 3 restarts of a module after 15 generations without gain.")
     config.write_text(  # a stage's growth merged onto the run's: the run's module_patience applies
         "es: {mu: 100, lam: 600}\ngrowth: {restarts: 0, module_patience: 9}\n"
         "stages:\n  - {name: a, growth: {restarts: 2}}\n"
     )
-    line = _results_module()._es_line({"_dir": run_dir})
+    line = es_line({"_dir": run_dir})
     assert line.endswith(" Restarts: stage a: up to 2 restarts of a module after 9 generations without gain.")
     config.write_text("es: {mu: 100, lam: 600}\ngrowth: {restarts: 4}\n")
-    line = _results_module()._es_line({"_dir": run_dir})
+    line = es_line({"_dir": run_dir})
     assert line.endswith(" Restarts: up to 4 restarts of a module when the generations are spent.")
     config.write_text("es: {mu: 100, lam: 600}\ngrowth: {restarts: 0}\n")
-    assert "Restarts" not in _results_module()._es_line({"_dir": run_dir})
+    assert "Restarts" not in es_line({"_dir": run_dir})
 
 
 def test_placement_line_names_each_stage_placement_and_a_listening_first_module(tmp_path):
@@ -111,12 +113,12 @@ def test_placement_line_names_each_stage_placement_and_a_listening_first_module(
     _run(run_dir, 0, 300.0, 436.0, 0.5)
     config = run_dir / ".hydra" / "config.yaml"
     config.write_text("placement: {name: front}\ngrowth: {restarts: 0}\n")
-    assert _results_module()._placement_line({"_dir": run_dir}) == "Placement: front."
+    assert placement_line({"_dir": run_dir}) == "Placement: front."
     config.write_text(
         "placement: {name: free}\ngrowth: {listen_first: false}\n"
         "stages:\n  - {name: a, placement: rear}\n  - {name: b, growth: {listen_first: true}}\n"
     )
-    assert _results_module()._placement_line({"_dir": run_dir}) == (
+    assert placement_line({"_dir": run_dir}) == (
         "Placement: stage a: rear; stage b: free, its first module drives no earlier neuron (listen_first)."
     )
 
