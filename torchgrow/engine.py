@@ -7,19 +7,21 @@ preallocated output record.  At step k each neuron's input is
 ``W_n y(k-1) + W_s x(k)`` (every neuron's output of the previous step and the
 sensors of this step; the sensor drive of all steps is one product before the
 loop).  The output neurons' spikes (output > 0.5) are then handed to the body,
-which scores the whole command sequence (bodies are open loop, see
+which scores the whole command sequence (open-loop bodies, see
 ``torchgrow.bodies.base``).  A body with input patterns (8.2) adds the patterns
 as one more batch dimension; a body that sweeps (8.2) updates the modules one
-after another within each step.
+after another within each step.  A closed-loop (``stepwise``) body is stepped
+instead: each network step is followed by one batched body step, whose sensors
+the network hears at the next step (``run_closed_loop``).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import torch
 
-from torchgrow.bodies.base import Body
+from torchgrow.bodies.base import Body, Episode
 from torchgrow.genome import Candidates, GenomeSpec, Population
 from torchgrow.network import ModularNetwork
 from torchgrow.neurons import FIRING_LEVEL, NeuronModel
@@ -39,6 +41,7 @@ class Simulation:
     fitness: torch.Tensor
     outputs: torch.Tensor
     positions: torch.Tensor
+    extras: dict[str, torch.Tensor] = field(default_factory=dict)
 
 
 def _output_selector(outputs: list[int]) -> slice | list[int]:
@@ -130,6 +133,37 @@ def run_network(
     return record[1:] if patterns else record[1:, :, 0]
 
 
+def run_closed_loop(cand: Candidates, model: NeuronModel, steps: int, episode: Episode) -> torch.Tensor:
+    """Every neuron's output at every step, (T, P, N), the network and the body stepped in turn (5.4).
+
+    At step k each neuron hears ``W_n y(k-1) + W_s x(k)`` with ``x(k)`` the
+    sensors the episode gave after its step k-1 (at k = 0 its start sensors);
+    the output neurons' spikes of step k then drive the episode's step k.
+    Whole-population tensor ops inside the loop, as in ``run_network``.
+    """
+    w_n, w_s = cand.w_n, cand.w_s
+    p, n = w_n.shape[0], w_n.shape[1]
+    dev, dt = w_n.device, w_n.dtype
+    w_t = w_n.transpose(1, 2).contiguous()
+    ws_t = w_s.transpose(1, 2).contiguous() if w_s.shape[2] > 0 else None
+    record = torch.empty(steps + 1, p, 1, n, device=dev, dtype=dt)
+    record[0].fill_(model.rest_output)
+    s = torch.empty(p, 1, n, device=dev, dtype=dt)
+    state = model.init_state((p, 1, n), s)
+    params = {k: v.unsqueeze(1) for k, v in cand.params.items()}
+    ys = record.unbind(0)
+    sel = _output_selector(cand.outputs)
+    x = episode.sensors
+    for k in range(steps):
+        if ws_t is None or x is None:
+            torch.bmm(ys[k], w_t, out=s)
+        else:
+            torch.baddbmm(torch.bmm(x.to(dt).unsqueeze(1), ws_t), ys[k], w_t, out=s)
+        _, state = model.step(s, params, state, out=ys[k + 1])
+        x = episode.step(ys[k + 1][:, 0, sel] > FIRING_LEVEL)
+    return record[1:, :, 0]
+
+
 def simulate(cand: Candidates, model: NeuronModel, body: Body, *, steps: int | None = None) -> Simulation:
     """Simulate every candidate network driving its own copy of ``body``."""
     steps = body.steps if steps is None else steps
@@ -138,16 +172,20 @@ def simulate(cand: Candidates, model: NeuronModel, body: Body, *, steps: int | N
         raise ValueError(f"network drives {len(cand.outputs)} outputs, body {body.name!r} has {body.n_actuators}")
     if cand.w_s.shape[2] != body.n_sensors:
         raise ValueError(f"network hears {cand.w_s.shape[2]} sensors, body {body.name!r} has {body.n_sensors}")
-    sensors = body.sensor_inputs(p, device=cand.w_n.device, dtype=cand.w_n.dtype)
-    sweep = (cand.sweep or None) if body.sweep else None
-    outputs = run_network(cand, model, steps, sensors, patterns=body.n_patterns, sweep=sweep)
-    fire = outputs[..., _output_selector(cand.outputs)] > FIRING_LEVEL
-    roll = body.rollout(fire)
+    if body.stepwise:
+        episode = body.start(p, device=cand.w_n.device, dtype=cand.w_n.dtype)
+        outputs = run_closed_loop(cand, model, steps, episode)
+        roll = episode.finish()
+    else:
+        sensors = body.sensor_inputs(p, device=cand.w_n.device, dtype=cand.w_n.dtype)
+        sweep = (cand.sweep or None) if body.sweep else None
+        outputs = run_network(cand, model, steps, sensors, patterns=body.n_patterns, sweep=sweep)
+        roll = body.rollout(outputs[..., _output_selector(cand.outputs)] > FIRING_LEVEL)
     finite = torch.isfinite(roll.fitness)
     if not bool(finite.all()):
         bad = int((~finite).nonzero()[0])
         raise FitnessError(f"body {body.name!r} gave non-finite fitness {float(roll.fitness[bad])} to candidate {bad}")
-    return Simulation(roll.fitness, outputs, roll.positions)
+    return Simulation(roll.fitness, outputs, roll.positions, roll.extras)
 
 
 def evaluate(spec: GenomeSpec, pop: Population, body: Body) -> torch.Tensor:

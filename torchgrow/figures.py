@@ -15,6 +15,7 @@ from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.patches import Circle, FancyArrowPatch, Patch, Rectangle  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
 
+from torchgrow.bodies.base import Body  # noqa: E402
 from torchgrow.inspection import connections, module_colour  # noqa: E402
 from torchgrow.network import ModularNetwork  # noqa: E402
 
@@ -53,19 +54,15 @@ def leg_trace_figure(
     return fig
 
 
-def body_legs_figure(body: object, positions: torch.Tensor, *, title: str = "") -> Figure:
-    """``leg_trace_figure`` with the band and range of ``body``'s actuator, where it has one (5.4)."""
-    actuator = getattr(body, "actuator", None)
-    legs = getattr(body, "legs", None)
-    labels = None
-    if isinstance(legs, (list, tuple)) and len(legs) == positions.shape[-1]:
-        labels = [f"{leg} leg" for leg in legs]
+def body_legs_figure(body: Body, positions: torch.Tensor, *, title: str = "") -> Figure:
+    """The body's own figure of one candidate (``Body.figure``), or ``leg_trace_figure`` with its band (5.4)."""
+    own = body.figure(positions, title=title)
+    if own is not None:
+        return own
+    legs = body.legs
+    labels = [f"{leg} leg" for leg in legs] if len(legs) == positions.shape[-1] else None
     return leg_trace_figure(
-        positions,
-        contact=getattr(actuator, "contact", None),
-        full_range=getattr(actuator, "positions", None),
-        title=title,
-        labels=labels,
+        positions, contact=body.leg_range(), full_range=body.full_range(), title=title, labels=labels
     )
 
 

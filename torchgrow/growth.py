@@ -67,7 +67,7 @@ class StageRecord:
 
     name: str
     best_fitness: float
-    max_fitness: float
+    max_fitness: float | None
     module_sizes: list[int]
     generations: int
     evaluations: int
@@ -102,7 +102,7 @@ class GrowthState:
     """Everything the growth loop knows between two generations."""
 
     network: ModularNetwork
-    max_fitness: float
+    max_fitness: float | None
     modules: list[ModuleRecord] = field(default_factory=list)
     best_fitness: float = -float("inf")
     generations: int = 0
@@ -166,12 +166,16 @@ FITNESS_RTOL = 1e-5
 """Relative tolerance of ``at_maximum``: fitness is summed in float32, maxima are exact."""
 
 
-def at_maximum(best: float, max_fitness: float) -> bool:
+def at_maximum(best: float, max_fitness: float | None) -> bool:
     """Whether ``best`` has reached the body's theoretical maximum (5.6: stop growing there).
 
     Fitness is accumulated in float32, so a fractional maximum (the trot's 454 2/3)
-    is met up to float32 rounding: within ``FITNESS_RTOL`` of it.
+    is met up to float32 rounding: within ``FITNESS_RTOL`` of it.  A body without
+    a known maximum (``None``, the physics bodies) is never at it: growth stops by
+    patience and budget.
     """
+    if max_fitness is None:
+        return False
     return best >= max_fitness - FITNESS_RTOL * max(1.0, abs(max_fitness))
 
 

@@ -21,11 +21,16 @@ from tqdm import tqdm
 from torchgrow.growth import ModuleRecord
 
 
-def module_line(record: ModuleRecord, max_fitness: float) -> str:
+def of_max(best: float, max_fitness: float | None) -> str:
+    """``best`` against the body's maximum (``448 / 454``), or in metres where none is known (physics)."""
+    return f"{best:g} m" if max_fitness is None else f"{best:g} / {max_fitness:g}"
+
+
+def module_line(record: ModuleRecord, max_fitness: float | None) -> str:
     """The one-line summary of a finished module (the thesis' fitness after each module, 6.2)."""
     note = "" if record.kept else " (discarded: below the network's best)"
     return (
-        f"module {record.index}: {record.size} neurons, best {record.best_fitness:g} / {max_fitness:g}, "
+        f"module {record.index}: {record.size} neurons, best {of_max(record.best_fitness, max_fitness)}, "
         f"{record.generations} generations, {record.wall_s:.1f} s{note}"
     )
 
@@ -33,7 +38,7 @@ def module_line(record: ModuleRecord, max_fitness: float) -> str:
 class Progress:
     """Reports the growth loop's modules and generations on ``stream`` (default stdout), thesis 5.6."""
 
-    def __init__(self, *, quiet: bool, stream: TextIO | None = None, max_fitness: float) -> None:
+    def __init__(self, *, quiet: bool, stream: TextIO | None = None, max_fitness: float | None) -> None:
         self.quiet = quiet
         self.stream = stream if stream is not None else sys.stdout
         self.max_fitness = max_fitness
@@ -63,7 +68,7 @@ class Progress:
             self._bar = tqdm(total=None, desc="module", file=self.stream, leave=False, unit="gen")
         self._bar.n = module_gen
         self._bar.set_postfix_str(
-            f"best {best:g} / {self.max_fitness:g}, mean {mean:.1f}, {evals_per_s:,.0f} evals/s", refresh=False
+            f"best {of_max(best, self.max_fitness)}, mean {mean:.3g}, {evals_per_s:,.0f} evals/s", refresh=False
         )
         self._bar.refresh()
 

@@ -24,21 +24,16 @@ from torchgrow.checkpoint import Checkpointer, load_latest, rewind_events
 from torchgrow.config import ConfigError, Settings, validate
 from torchgrow.dashboard import Dashboard, key_hparams
 from torchgrow.engine import simulate_network
-from torchgrow.figures import fitness_per_module_figure, leg_trace_figure, save_figure
+from torchgrow.figures import body_legs_figure, fitness_per_module_figure, save_figure
 from torchgrow.growth import GrowthResult, GrowthState, ModuleRecord, grow_network
 from torchgrow.io import network_to_json
 from torchgrow.network import ModularNetwork
-from torchgrow.progress import Progress
+from torchgrow.progress import Progress, of_max
 
 
 def _legs(settings: Settings, network: ModularNetwork, title: str):
     sim = simulate_network(network, settings.body, device=settings.device)
-    body = settings.body
-    if callable(getattr(body, "figure", None)):  # a body with its own figure (vision patterns, 8.2)
-        return sim, body.figure(sim.positions[:, 0], title=title)
-    contact = getattr(getattr(body, "actuator", None), "contact", None)
-    full = getattr(getattr(body, "actuator", None), "positions", None)
-    return sim, leg_trace_figure(sim.positions[:, 0], contact=contact, full_range=full, title=title)
+    return sim, body_legs_figure(settings.body, sim.positions[:, 0], title=title)
 
 
 def _plan(sizes: list[int]) -> str:
@@ -87,7 +82,7 @@ def grow(cfg: DictConfig | dict, run_dir: str | Path | None = None, *, stream: T
         what = f"resuming {run_dir} from checkpoint {checkpoint.sequence}" if checkpoint else "torchgrow"
         print(
             f"{what}: body {body.name} {body.describe()}, neuron {settings.neuron.name}, "
-            f"placement {settings.placement.name}, seed {settings.seed}; max fitness {body.max_fitness:g}",
+            f"placement {settings.placement.name}, seed {settings.seed}; {_max_text(body.max_fitness)}",
             file=out,
             flush=True,
         )
@@ -107,7 +102,7 @@ def grow(cfg: DictConfig | dict, run_dir: str | Path | None = None, *, stream: T
             st = settings.stages[stage]
             print(
                 f"stage {stage + 1} ({st.name}): body {st.body.describe()}, placement "
-                f"{st.placement.name}, max fitness {st.body.max_fitness:g}",
+                f"{st.placement.name}, {_max_text(st.body.max_fitness)}",
                 file=out,
                 flush=True,
             )
@@ -140,9 +135,10 @@ def grow(cfg: DictConfig | dict, run_dir: str | Path | None = None, *, stream: T
     summary = _finish(settings, result, run_dir, out)
     metrics = {
         "final/best_fitness": summary["best_fitness"],
-        "final/share_of_max": summary["best_fitness"] / summary["max_fitness"] if summary["max_fitness"] else 1.0,
         "final/neurons": summary["neurons"],
     }
+    if summary["max_fitness"]:
+        metrics["final/share_of_max"] = summary["best_fitness"] / summary["max_fitness"]
     dash.close(hparams=key_hparams(config), metrics=metrics)
     return summary
 
@@ -174,7 +170,7 @@ def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO
     network_text = network_to_json(
         network,
         placement=settings.placement.name,
-        body={**body.describe(), "settings": _settings_of(body)},
+        body={**body.describe(), "settings": body.settings()},
         meta={"seed": settings.seed, "fitness": float(sim.fitness[0])},
     )
     atomic_write_text(network_file, network_text)
@@ -209,7 +205,7 @@ def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO
     atomic_write_text(run_dir / "summary.json", json.dumps(summary, indent=1) + "\n")
     if not settings.quiet:
         print(
-            f"done: best {result.best_fitness:g} / {result.max_fitness:g} with {network.n_neurons} neurons "
+            f"done: best {of_max(result.best_fitness, result.max_fitness)} with {network.n_neurons} neurons "
             f"({_plan(network.module_sizes)}), {result.generations} generations, {result.wall_s:.1f} s",
             file=out,
             flush=True,
@@ -218,15 +214,13 @@ def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO
     return summary
 
 
+def _max_text(max_fitness: float | None) -> str:
+    return "no known maximum (stops by patience)" if max_fitness is None else f"max fitness {max_fitness:g}"
+
+
 def _file_name(name: str) -> str:
     """A stage name as a file name (letters, digits, '-', '_'; anything else becomes '_')."""
     return "".join(c if c.isalnum() or c in "-_" else "_" for c in name) or "part"
-
-
-def _settings_of(body: Any) -> dict[str, Any]:
-    """Keyword arguments that rebuild ``body`` with ``make_body(name, **settings)``."""
-    settings = getattr(body, "settings", None)
-    return settings() if callable(settings) else {"steps": body.steps}
 
 
 def run_dir_is_fresh(path: Path) -> bool:

@@ -5,7 +5,7 @@ the wrong type fails at composition, before any work, with Hydra's message
 naming the key and the value.  Ranges and cross-field rules (alpha < 1, more
 children than zero, ...) are checked next by ``torchgrow.config.validate``.
 The schemas live in the ConfigStore group ``schema/`` (``schema/body/legged``,
-``schema/body/vision``, ``schema/body/dual_gait``, ``schema/body/integration``,
+``schema/body/vision``, ``schema/body/dual_gait``, ``schema/body/integration``, ``schema/body/physics``,
 ``schema/neuron/{sadm,mmm,mp}``, ``schema/placement/placement``, ``schema/es/es``),
 so they do not show up as options of the groups they check; each YAML option
 names its schema in its defaults list (``- /schema/body/biped@_here_``), and
@@ -76,6 +76,21 @@ class IntegrationSchema:
     networks: Optional[Any] = None  # noqa: UP045 -- null: the networks of the stages named above
 
 
+@dataclass
+class PhysicsSchema:
+    """``body=mujoco_quadruped|mujoco_biped``: MuJoCo legs on the thesis' pulse actuator (5.4, 7.3)."""
+
+    name: str = "mujoco_quadruped"
+    positions: int = 50
+    hip_range: float = 0.5
+    dof: int = 1
+    steps: int = 500
+    substeps: int = 2
+    sensors: List[str] = field(default_factory=list)  # noqa: UP006
+    threads: int = 0
+    lift_pulse: int = 1
+
+
 def neuron_schema(model: NeuronModel) -> type:
     """The schema of ``neuron=<model>``: its name and an initial range (a number or [low, high]) per parameter."""
     params = [(p.name, Any, field(default_factory=lambda p=p: list(p.init))) for p in model.params]
@@ -143,6 +158,7 @@ def register() -> None:
     cs.store(group="schema/body", name="vision", node=VisionSchema)
     cs.store(group="schema/body", name="dual_gait", node=DualGaitSchema)
     cs.store(group="schema/body", name="integration", node=IntegrationSchema)
+    cs.store(group="schema/body", name="physics", node=PhysicsSchema)
     for model in NEURONS.values():
         cs.store(group="schema/neuron", name=model.name, node=neuron_schema(model))
     cs.store(group="schema/placement", name="placement", node=PlacementSchema)

@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from torchgrow.bodies.base import Body, Rollout
+from torchgrow.bodies.base import Body, Episode, Rollout
 from torchgrow.bodies.dual import DualGaitBody
 from torchgrow.bodies.integration import IntegrationBody
 from torchgrow.bodies.legged import (
@@ -18,6 +18,7 @@ from torchgrow.bodies.legged import (
     gait_max_fitness,
     walk_max_fitness,
 )
+from torchgrow.bodies.mujoco import MujocoBiped, MujocoQuadruped, PhysicsLegged
 from torchgrow.bodies.vision import PATTERNS, VisionBody
 
 BODIES: dict[str, Callable[..., Body]] = {
@@ -27,6 +28,8 @@ BODIES: dict[str, Callable[..., Body]] = {
     "vision": VisionBody,
     "dual_gait": DualGaitBody,
     "integration": IntegrationBody,
+    "mujoco_quadruped": MujocoQuadruped,
+    "mujoco_biped": MujocoBiped,
 }
 
 
@@ -46,6 +49,10 @@ __all__ = [
     "Biped",
     "Body",
     "DualGaitBody",
+    "Episode",
+    "MujocoBiped",
+    "MujocoQuadruped",
+    "PhysicsLegged",
     "LeggedBody",
     "PATTERNS",
     "Quadruped",

@@ -25,6 +25,14 @@ Two optional traits, both off for the legged bodies:
   1-step evaluation (8.2) needs it: synchronously, only the module that hears
   the sensors could reach the outputs within the step.
 
+Closed-loop bodies (``stepwise``, the physics bodies of ``torchgrow.bodies.mujoco``)
+are stepped instead: ``start(batch)`` gives an ``Episode`` whose ``sensors``
+(P, n_sensors) the network hears at its first step; then the engine alternates
+one batched network step and ``Episode.step(fire)`` (P, n_actuators) bool, which
+advances the body and returns the sensors of the next step, and
+``Episode.finish()`` gives the ``Rollout``.  ``rollout(fire)`` of such a body
+plays a whole command sequence through an episode, open loop.
+
 A body may also change with the growth of a stage (``for_module``: 8.2's patterns
 are presented one more per module) or be built on the networks of earlier
 stages (``parts`` and ``bind``: 8.3's integration).
@@ -33,7 +41,7 @@ stages (``parts`` and ``bind``: 8.3's integration).
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import torch
@@ -44,10 +52,28 @@ class Rollout:
     """What a body made of a command sequence: fitness (P,) and joint positions (T, P, J).
 
     A body with patterns may give positions with the pattern dimension, (T, P, K, J).
+    ``extras``: per-candidate measurements a body adds (a physics body's
+    ``flipped`` and ``speed``), each (P,).
     """
 
     fitness: torch.Tensor
     positions: torch.Tensor
+    extras: dict[str, torch.Tensor] = field(default_factory=dict)
+
+
+class Episode(ABC):
+    """One closed-loop evaluation of P copies of a stepwise body (``Body.start``)."""
+
+    sensors: torch.Tensor | None
+    """The sensor values (P, n_sensors) the network hears at its next step, or None."""
+
+    @abstractmethod
+    def step(self, fire: torch.Tensor) -> torch.Tensor | None:
+        """Apply one step's commands (P, n_actuators) bool; return the next step's sensors."""
+
+    @abstractmethod
+    def finish(self) -> Rollout:
+        """The episode's fitness, joint positions and extras."""
 
 
 class Body(ABC):
@@ -60,6 +86,8 @@ class Body(ABC):
     n_patterns: int = 0
     sweep: bool = False
     parts: tuple[str, ...] = ()
+    stepwise: bool = False
+    legs: tuple[str, ...] = ()
 
     def sensor_inputs(self, batch: int, *, device: torch.device, dtype: torch.dtype) -> torch.Tensor | None:
         """Sensor values (T, P, n_sensors) over the evaluation, or None without sensors."""
@@ -71,8 +99,28 @@ class Body(ABC):
 
     @property
     @abstractmethod
-    def max_fitness(self) -> float:
-        """The theoretical maximum fitness over ``steps`` steps."""
+    def max_fitness(self) -> float | None:
+        """The theoretical maximum fitness over ``steps`` steps, or None where none is known (physics)."""
+
+    def start(self, batch: int, *, device: torch.device, dtype: torch.dtype) -> Episode:
+        """A closed-loop episode of ``batch`` copies (``stepwise`` bodies only)."""
+        raise NotImplementedError(f"body {self.name!r} is open loop: it has no step-wise episode")
+
+    def leg_range(self) -> tuple[int, int] | None:
+        """The hip positions in which a foot pushes on the ground (the leg traces' band), or None."""
+        return None
+
+    def full_range(self) -> int | None:
+        """The largest hip position (the leg traces' scale), or None."""
+        return None
+
+    def figure(self, positions: torch.Tensor, title: str = "") -> Any:
+        """A figure of one candidate's positions drawn the body's own way, or None for the leg trace."""
+        return None
+
+    def settings(self) -> dict[str, Any]:
+        """The keyword arguments that rebuild this body (``make_body(name, **settings)``)."""
+        return {"steps": self.steps}
 
     def for_module(self, best: float) -> Body:
         """The body the next module of a stage is evolved on, given the stage's best fitness so far.

@@ -283,6 +283,14 @@ class LeggedBody(Body):
         sizes = tuple(len(g) for g in self.groups)
         return gait_max_fitness(self.actuator.positions, lo, hi, self.steps, sizes)
 
+    def leg_range(self) -> tuple[int, int]:
+        """The actuator's ground-contact band (5.4)."""
+        return self.actuator.contact
+
+    def full_range(self) -> int:
+        """The actuator's positions (5.4)."""
+        return self.actuator.positions
+
     def describe(self) -> dict:
         """Body description: legs, gait, actuator model."""
         lo, hi = self.actuator.contact

@@ -1,0 +1,284 @@
+"""Physics bodies: MuJoCo legs driven by the thesis' pulse actuator, closed loop (thesis 5.4, 5.5, 7.3).
+
+The actuator is the thesis' own (5.4, Fig. 5-9): each hip has a position counter
+of ``positions`` positions, 0 fully forward to N fully back, moved one position
+back on a step its output fires and one forward otherwise, clipped at both ends.
+The counter is the target of the hip's position servo, mapped linearly onto the
+hip's angle range ``[-hip_range, +hip_range]`` (radians; positive swings the foot
+back).  With ``dof: 2`` each leg's lift servo (7.3's second active DOF) rolls
+the leg outwards, off the ground, on a step its lift output says so
+(``lift_pulse`` as on the step-counting legs: 1 lifts on a fired output, 0 on a
+silent one) and puts it down otherwise.  Outputs are ordered as on
+``LeggedBody``: the hips of the legs in order, then their lifts.
+
+One network step is ``substeps`` physics steps of ``model.TIMESTEP`` (0.01 s by
+default: a 500-step episode is 5 s, a full sweep of the 50-position hip 0.5 s).
+The whole population is one ``mujoco.batch.Batch``: every candidate its own
+simulation, stepped in native threads, bit-identical at any thread count.
+
+Closed loop (``stepwise``): the engine alternates one batched network step and
+one body step (``start`` -> ``Episode.step``).  The body's sensors, chosen with
+``sensors`` (none by default: the thesis' gait networks are self-oscillating),
+feed the network through the ordinary sensor wiring:
+
+* ``hip``: each hip's measured angle over its range, in [-1, 1];
+* ``contact``: each foot on the ground, +1, or off it, -1;
+* ``tilt``: the torso's pitch and roll (sines of the angles).
+
+Fitness: the torso's forward displacement (metres, along x) over the episode.
+A body whose torso tilts more than 60 degrees from upright has flipped: it stops
+scoring, keeping the displacement it had then.  There is no exact maximum
+(``max_fitness`` is None): growth stops by patience.  ``Rollout.positions`` are
+the hips' measured angles on the counter's scale (0..N), so the leg traces read
+as the step-counting legs' do; ``Rollout.extras`` carries ``flipped`` and
+``speed`` (m/s).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from typing import Any
+
+import numpy as np
+import torch
+
+from torchgrow.bodies.base import Body, Episode, Rollout
+from torchgrow.bodies.mujoco.model import TIMESTEP, ModelSpec, biped_spec, build, quadruped_spec
+
+SENSORS = ("hip", "contact", "tilt")
+FLIP_COS = math.cos(math.radians(60.0))
+"""A torso whose up axis has a vertical component below this (tilted past 60 degrees) has flipped."""
+
+
+def _batch_module() -> Any:
+    try:
+        from mujoco import batch
+    except ImportError as err:  # pragma: no cover - mujoco is a declared extra
+        raise ImportError(
+            "the physics bodies need MuJoCo: pip install 'torchgrow[mujoco]' (mujoco>=4.0)"
+        ) from err
+    return batch
+
+
+class PhysicsLegged(Body):
+    """A MuJoCo legged body driven by the thesis' pulse actuator (5.4), stepped closed loop."""
+
+    name = "physics"
+    stepwise = True
+    spec_of = staticmethod(quadruped_spec)
+    dofs: tuple[int, ...] = (1, 2)
+
+    def __init__(
+        self,
+        *,
+        positions: int = 50,
+        hip_range: float = 0.5,
+        dof: int = 1,
+        steps: int = 500,
+        substeps: int = 2,
+        sensors: list[str] | tuple[str, ...] = (),
+        threads: int = 0,
+        lift_pulse: int = 1,
+    ) -> None:
+        if isinstance(positions, bool) or not isinstance(positions, int) or positions < 2:
+            raise ValueError(f"positions={positions!r}: expected an integer >= 2 (the thesis' actuators: 50, 180)")
+        if not 0.05 <= hip_range <= 1.2:
+            raise ValueError(f"hip_range={hip_range}: expected radians in [0.05, 1.2]")
+        if dof not in self.dofs:
+            allowed = " or ".join(map(str, self.dofs))
+            raise ValueError(f"dof={dof}: body {self.name!r} takes {allowed} (1: hip + passive knee; 2: + lift)")
+        if steps < 1:
+            raise ValueError(f"steps must be >= 1, got {steps}")
+        if substeps < 1:
+            raise ValueError(f"substeps={substeps}: expected an integer >= 1 (physics steps per network step)")
+        if threads < 0:
+            raise ValueError(f"threads={threads}: expected >= 0 (0: one per CPU)")
+        if lift_pulse not in (0, 1):
+            raise ValueError(f"lift_pulse={lift_pulse}: expected 1 (a fired output lifts the leg) or 0 (a silent one)")
+        unknown = [s for s in sensors if s not in SENSORS]
+        if unknown or len(set(sensors)) != len(sensors):
+            raise ValueError(f"sensors={list(sensors)}: expected distinct names from {', '.join(SENSORS)}")
+        self.positions, self.hip_range, self.dof = positions, float(hip_range), dof
+        self.steps, self.substeps, self.threads, self.lift_pulse = steps, substeps, threads, int(lift_pulse)
+        self.sensors = tuple(sensors)
+        self.spec: ModelSpec = self.spec_of(dof, self.hip_range)
+        self.legs = tuple(leg.name for leg in self.spec.legs)
+        n = len(self.legs)
+        self.n_actuators = n * dof
+        self.n_sensors = sum({"hip": n, "contact": n, "tilt": 2}[s] for s in self.sensors)
+        self._model = None
+        self._batches: dict[int, Any] = {}
+
+    # --- the model and its batches (built once, not pickled) ---
+
+    @property
+    def model(self) -> Any:
+        """The compiled MuJoCo model (built on first use)."""
+        if self._model is None:
+            self._model = build(self.spec)
+        return self._model
+
+    def batch(self, nsim: int) -> Any:
+        """The body's ``mujoco.batch.Batch`` of ``nsim`` simulations, reset to the start pose."""
+        if nsim not in self._batches:
+            threads = self.threads or os.cpu_count() or 1
+            self._batches[nsim] = _batch_module().Batch(self.model, nsim, nthread=min(threads, nsim))
+        b = self._batches[nsim]
+        b.reset(keyframe=0)
+        return b
+
+    def __getstate__(self) -> dict:
+        state = dict(self.__dict__)
+        state["_model"], state["_batches"] = None, {}
+        return state
+
+    @property
+    def seconds_per_step(self) -> float:
+        """Simulated seconds per network step."""
+        return self.substeps * TIMESTEP
+
+    # --- the Body protocol ---
+
+    @property
+    def max_fitness(self) -> float | None:
+        """None: a physics body has no exact maximum distance."""
+        return None
+
+    def start(self, batch: int, *, device: torch.device, dtype: torch.dtype) -> PhysicsEpisode:
+        """A new episode of ``batch`` independent copies of the body, at the start pose."""
+        return PhysicsEpisode(self, batch, device=device, dtype=dtype)
+
+    def rollout(self, fire: torch.Tensor) -> Rollout:
+        """Play the commands ``fire`` (T, P, n_actuators) open loop through an episode."""
+        steps, batch, _ = fire.shape
+        ep = self.start(batch, device=fire.device, dtype=torch.float32)
+        for k in range(steps):
+            ep.step(fire[k])
+        return ep.finish()
+
+    def leg_range(self) -> tuple[int, int] | None:
+        """No ground-contact band: under physics the ground decides where a foot pushes."""
+        return None
+
+    def full_range(self) -> int | None:
+        """The hip counter's positions (the leg traces' scale)."""
+        return self.positions
+
+    def describe(self) -> dict:
+        """Body description: legs, actuator, DOF, timing, sensors."""
+        return {
+            **super().describe(),
+            "legs": list(self.legs),
+            "positions": self.positions,
+            "hip_range": self.hip_range,
+            "dof": self.dof,
+            "lift_pulse": self.lift_pulse,
+            "substeps": self.substeps,
+            "seconds_per_step": self.seconds_per_step,
+            "sensors": list(self.sensors),
+            "physics": "mujoco",
+        }
+
+    def settings(self) -> dict:
+        """The keyword arguments that rebuild this body (``make_body(name, **settings)``)."""
+        return {
+            "positions": self.positions,
+            "hip_range": self.hip_range,
+            "dof": self.dof,
+            "steps": self.steps,
+            "substeps": self.substeps,
+            "sensors": list(self.sensors),
+            "threads": self.threads,
+            "lift_pulse": self.lift_pulse,
+        }
+
+
+class PhysicsEpisode(Episode):
+    """One closed-loop episode of a physics body: P simulations stepped together (5.4)."""
+
+    def __init__(self, body: PhysicsLegged, batch: int, *, device: torch.device, dtype: torch.dtype) -> None:
+        self.body, self.device, self.dtype = body, device, dtype
+        m = body.model
+        self.sim = body.batch(batch)
+        self.qpos, self.ctrl = self.sim.bind("qpos"), self.sim.bind("ctrl")
+        self.xmat = self.sim.bind("xmat")
+        self.geom_xpos = self.sim.bind("geom_xpos") if "contact" in body.sensors else None
+        self.sim.forward()
+        n = len(body.legs)
+        self.hip_adr = np.array([m.joint(f"{leg}_hip").qposadr[0] for leg in body.legs])
+        self.foot_ids = np.array([m.geom(f"{leg}_foot").id for leg in body.legs])
+        self.foot_size = float(m.geom_size[self.foot_ids[0], 0])
+        self.torso = m.body("torso").id
+        side = np.array([1.0 if leg.y >= 0 else -1.0 for leg in body.spec.legs])
+        self.lift_target = side * body.spec.lift
+        self.counter = np.zeros((batch, n), dtype=np.int64)
+        self.x0 = self.qpos[:, 0].copy()
+        self.frozen = np.full(batch, np.nan)
+        self.angles: list[np.ndarray] = []
+        self.sensors = self._sensors()
+
+    def _sensors(self) -> torch.Tensor | None:
+        body = self.body
+        if not body.sensors:
+            return None
+        parts = []
+        for name in body.sensors:
+            if name == "hip":
+                parts.append(np.clip(self.qpos[:, self.hip_adr] / body.hip_range, -1.0, 1.0))
+            elif name == "contact":
+                z = self.geom_xpos[:, self.foot_ids, 2]
+                parts.append(np.where(z < self.foot_size + 0.004, 1.0, -1.0))
+            else:  # tilt: the torso's x axis' vertical part (pitch) and y axis' (roll)
+                mat = self.xmat[:, self.torso]
+                parts.append(np.stack([-mat[:, 6], mat[:, 7]], axis=1))
+        return torch.from_numpy(np.concatenate(parts, axis=1)).to(self.device, self.dtype)
+
+    def step(self, fire: torch.Tensor) -> torch.Tensor | None:
+        """Apply one step's commands (P, n_actuators) bool, advance the physics, return the sensors."""
+        body = self.body
+        n = len(body.legs)
+        cmd = fire.detach().to("cpu").numpy()
+        self.counter += np.where(cmd[:, :n], 1, -1)
+        np.clip(self.counter, 0, body.positions, out=self.counter)
+        self.ctrl[:, :n] = self.counter * (2.0 * body.hip_range / body.positions) - body.hip_range
+        if body.dof == 2:
+            lifted = cmd[:, n:] if body.lift_pulse == 1 else ~cmd[:, n:]
+            self.ctrl[:, n:] = np.where(lifted, self.lift_target, 0.0)
+        self.sim.step(nstep=body.substeps)
+        up = self.xmat[:, self.torso, 8]
+        flipping = (up < FLIP_COS) & np.isnan(self.frozen)
+        self.frozen[flipping] = self.qpos[flipping, 0] - self.x0[flipping]
+        self.angles.append(self.qpos[:, self.hip_adr].copy())
+        return self._sensors()
+
+    def finish(self) -> Rollout:
+        """Fitness (P,) in metres, hip traces (T, P, legs) on the counter's scale, extras."""
+        body = self.body
+        moved = self.qpos[:, 0] - self.x0
+        flipped = ~np.isnan(self.frozen)
+        fitness = np.where(flipped, self.frozen, moved)
+        angles = np.stack(self.angles) if self.angles else np.zeros((0, len(self.x0), len(body.legs)))
+        scale = (angles + body.hip_range) * (body.positions / (2.0 * body.hip_range))
+        seconds = max(len(self.angles), 1) * body.seconds_per_step
+        f = torch.from_numpy(fitness.astype(np.float32)).to(self.device)
+        return Rollout(
+            f,
+            torch.from_numpy(scale.astype(np.float32)).to(self.device),
+            extras={"flipped": torch.from_numpy(flipped).to(self.device), "speed": f / seconds},
+        )
+
+
+class MujocoQuadruped(PhysicsLegged):
+    """Four legs FL, FR, RL, RR on a box torso; hips (and lifts with 2 DOF) on the thesis' actuator (6.3, 7.3)."""
+
+    name = "mujoco_quadruped"
+    spec_of = staticmethod(quadruped_spec)
+
+
+class MujocoBiped(PhysicsLegged):
+    """The thesis' mudskipper (5.4): two front legs, active hip and passive knee, drag a skid-borne torso."""
+
+    name = "mujoco_biped"
+    spec_of = staticmethod(biped_spec)
+    dofs = (1,)

@@ -1,0 +1,178 @@
+"""MJCF models of the physics bodies, built from a leg layout (thesis 5.4, 5.5, 7.3).
+
+Two bodies, one leg design.  A leg hangs from the torso on a hip hinge about the
+lateral (y) axis: a positive angle swings the foot back.  Below the thigh a knee
+hinge, also about y, carries the shank and a ball foot.
+
+* ``dof: 1`` -- the thesis' leg of Fig. 5-8: one active DOF (the hip) and one
+  passive knee that "can only bend forward and locks when bent backwards" (5.4).
+  Its range lets the shank fold only so that the foot trails behind the knee: on
+  the forward swing the ground's drag folds it (the foot slides along with little
+  push), on the back swing the ground's push on the foot locks it straight against
+  its stop, so the leg propels the body.  A weak spring straightens it again.
+* ``dof: 2`` -- the thesis' second active DOF (5.4, 7.3: "it has to lift the
+  second degree of freedom until the forward position is reached and then place
+  it on the ground"): the knee is a position servo that folds the shank back and
+  up (lift) or holds it straight (foot down); there is no passive give.
+
+``mujoco_quadruped`` is a box torso on four such legs (FL, FR, RL, RR).
+``mujoco_biped`` is the thesis' mudskipper (5.4: "the robot can drag itself
+about using two front legs"): a long torso whose rear end rests on the ground on
+a low-friction skid, and two front legs.
+
+Only the feet, the shanks and the skid collide, and only with the floor.  The
+geometry and masses are torchgrow's own (no model was adapted), dimensioned so
+that a 500-step episode of 0.01 s steps runs in a few milliseconds per candidate.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+
+TIMESTEP = 0.005
+"""Physics step in seconds; ``substeps`` of them make one network step."""
+
+
+@dataclass(frozen=True)
+class LegLayout:
+    """Where a leg hangs from the torso: its name and its hip's (x, y) on the torso."""
+
+    name: str
+    x: float
+    y: float
+
+
+@dataclass(frozen=True)
+class ModelSpec:
+    """Everything the MJCF of a physics body depends on.
+
+    ``hip_range`` is the hip's travel (radians, symmetric about hanging straight
+    down); ``lift`` the knee fold of a lifted foot (2 DOF); ``skid`` the rear
+    skid of the mudskipper (x of its contact point), or None.
+    """
+
+    legs: tuple[LegLayout, ...]
+    torso: tuple[float, float, float]
+    torso_mass: float
+    hip_range: float
+    dof: int
+    thigh: float = 0.05
+    shank: float = 0.05
+    lift: float = 0.6
+    skid: float | None = None
+    hip_kp: float = 20.0
+    hip_force: float = 5.0
+    lift_kp: float = 20.0
+    lift_force: float = 3.0
+    knee_stiffness: float = 0.1
+    friction: float = 1.5
+    belly_friction: float = 0.1
+    hip_z: float = 0.03
+
+
+def quadruped_spec(dof: int, hip_range: float) -> ModelSpec:
+    """The four-legged body (thesis 6.3, 7.3): legs FL, FR, RL, RR at the torso's corners."""
+    x, y = 0.16, 0.11
+    legs = (LegLayout("FL", x, y), LegLayout("FR", x, -y), LegLayout("RL", -x, y), LegLayout("RR", -x, -y))
+    return ModelSpec(legs, (0.2, 0.09, 0.025), 1.5, hip_range=hip_range, dof=dof)
+
+
+def biped_spec(dof: int, hip_range: float) -> ModelSpec:
+    """The mudskipper (thesis 5.4): two front legs drag a torso whose rear rests on a skid."""
+    x, y = 0.12, 0.12
+    legs = (LegLayout("left", x, y), LegLayout("right", x, -y))
+    return ModelSpec(legs, (0.16, 0.07, 0.025), 0.8, hip_range=hip_range, dof=dof, skid=-0.15)
+
+
+def _leg(leg: LegLayout, spec: ModelSpec) -> str:
+    knee = (  # the passive knee: folds so that the foot trails, locks straight (5.4)
+        f'<joint name="{leg.name}_knee" axis="0 1 0" range="0 1.4" stiffness="{spec.knee_stiffness}" '
+        'damping="0.01" solreflimit="0.005 1"/>'
+    )
+    lift = ""
+    if spec.dof == 2:  # the active lift (5.4, 7.3): the leg rolls outwards about the body's long axis
+        lo, hi = sorted((0.0, _side(leg) * (spec.lift + 0.2)))
+        lift = f'<joint name="{leg.name}_lift" axis="1 0 0" range="{lo:g} {hi:g}" damping="0.02"/>'
+    return f"""
+    <body name="{leg.name}_thigh" pos="{leg.x} {leg.y} {spec.hip_z}">
+      <joint name="{leg.name}_hip" axis="0 1 0" range="{-spec.hip_range - 0.3} {spec.hip_range + 0.3}" damping="0.05"/>
+      {lift}
+      <geom name="{leg.name}_thigh" type="capsule" fromto="0 0 0 0 0 {-spec.thigh}" size="0.012" mass="0.08"
+            contype="0" conaffinity="0"/>
+      <body name="{leg.name}_shank" pos="0 0 {-spec.thigh}">
+        {knee}
+        <geom name="{leg.name}_shank" type="capsule" fromto="0 0 0 0 0 {-spec.shank}" size="0.01" mass="0.05"
+              contype="2" conaffinity="1"/>
+        <geom name="{leg.name}_foot" type="sphere" pos="0 0 {-spec.shank}" size="0.018" mass="0.02"
+              contype="2" conaffinity="1" friction="{spec.friction} 0.01 0.001"/>
+      </body>
+    </body>"""
+
+
+def _side(leg: LegLayout) -> int:
+    """+1 for a leg on the left (y >= 0), -1 on the right: the sign of its outward lift."""
+    return 1 if leg.y >= 0 else -1
+
+
+def mjcf(spec: ModelSpec) -> str:
+    """The MJCF text of the body described by ``spec``."""
+    hx, hy, hz = spec.torso
+    height = spec.thigh + spec.shank + 0.018 + 0.005 - spec.hip_z
+    skid = ""
+    if spec.skid is not None:
+        skid = (
+            f'<geom name="skid" type="sphere" pos="{spec.skid} 0 {-height + 0.03}" size="0.03" mass="0.05" '
+            f'contype="2" conaffinity="1" friction="{spec.belly_friction} 0.005 0.0001"/>'
+        )
+    legs = "".join(_leg(leg, spec) for leg in spec.legs)
+    # the start pose: every hip fully forward (the counter's position 0, 5.4), knees straight, feet down
+    per_leg = ([-spec.hip_range, 0.0, 0.0] if spec.dof == 2 else [-spec.hip_range, 0.0])
+    root = [0.0, 0.0, height + hz, 1.0, 0.0, 0.0, 0.0]
+    start = " ".join(f"{v:g}" for v in root + per_leg * len(spec.legs))
+    ctrl = " ".join(f"{v:g}" for v in [-spec.hip_range] * len(spec.legs) + [0.0] * (len(spec.legs) * (spec.dof - 1)))
+    actuators = [
+        f'<position name="{leg.name}_hip" joint="{leg.name}_hip" kp="{spec.hip_kp}" kv="0.3" '
+        f'ctrlrange="{-spec.hip_range} {spec.hip_range}" forcerange="{-spec.hip_force} {spec.hip_force}"/>'
+        for leg in spec.legs
+    ]
+    if spec.dof == 2:
+        actuators += [
+            f'<position name="{leg.name}_lift" joint="{leg.name}_lift" kp="{spec.lift_kp}" kv="0.1" '
+            f'ctrlrange="{min(0, _side(leg) * spec.lift):g} {max(0, _side(leg) * spec.lift):g}" '
+            f'forcerange="{-spec.lift_force} {spec.lift_force}"/>'
+            for leg in spec.legs
+        ]
+    return f"""<mujoco model="torchgrow_legged">
+  <option timestep="{TIMESTEP}" integrator="implicitfast"/>
+  <visual><global offwidth="640" offheight="480"/></visual>
+  <asset>
+    <texture name="grid" type="2d" builtin="checker" rgb1=".85 .85 .85" rgb2=".65 .65 .65" width="256" height="256"/>
+    <material name="grid" texture="grid" texrepeat="8 8" texuniform="true"/>
+  </asset>
+  <worldbody>
+    <light pos="0 0 3" dir="0 0 -1" directional="true"/>
+    <geom name="floor" type="plane" size="0 0 0.05" material="grid" contype="1" conaffinity="2"
+          friction="1 0.01 0.001"/>
+    <body name="torso" pos="0 0 {height + hz}">
+      <freejoint name="root"/>
+      <geom name="torso" type="box" size="{hx} {hy} {hz}" mass="{spec.torso_mass}" rgba=".3 .5 .8 1"
+            contype="2" conaffinity="1" friction="{spec.belly_friction} 0.005 0.0001"/>
+      {skid}
+      {legs}
+    </body>
+  </worldbody>
+  <actuator>
+    {"".join(actuators)}
+  </actuator>
+  <keyframe>
+    <key name="start" qpos="{start}" ctrl="{ctrl}"/>
+  </keyframe>
+</mujoco>
+"""
+
+
+def build(spec: ModelSpec) -> mujoco.MjModel:
+    """Compile ``spec`` into a MuJoCo model."""
+    return mujoco.MjModel.from_xml_string(mjcf(spec))
