@@ -202,6 +202,9 @@ def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO
         "parts": parts,
         "stages": [{k: v for k, v in asdict(st).items() if k != "wall_s"} for st in result.stages],
     }
+    gait = body.report(sim.positions[:, 0], {k: v[:1] for k, v in sim.extras.items()})
+    if gait:  # a physics body's distance, speed, flip and hip sweeps
+        summary["gait"] = gait
     atomic_write_text(run_dir / "summary.json", json.dumps(summary, indent=1) + "\n")
     if not settings.quiet:
         print(

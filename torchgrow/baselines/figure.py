@@ -2,7 +2,9 @@
 
 Each method's line is the median over its seeds of the best fitness so far,
 its band the range (min to max).  A run that stopped early (it reached the
-maximum) keeps its final best up to the budget.
+maximum) keeps its final best up to the budget.  A body with no known maximum
+(a physics body) gets no maximum lines and a y axis fitted to the curves
+(fitness may be negative: metres backwards).
 """
 
 from __future__ import annotations
@@ -28,8 +30,13 @@ def best_on_grid(curve: Sequence[tuple[int, float]], grid: np.ndarray) -> np.nda
     return np.where(idx >= 0, best[np.clip(idx, 0, None)], np.nan)
 
 
-def comparison_figure(results: Sequence[BaselineResult], *, title: str = "", points: int = 400) -> Figure:
-    """Median (line) and range (band) over seeds of best fitness against evaluations, per method."""
+def comparison_figure(
+    results: Sequence[BaselineResult], *, title: str = "", points: int = 400, unit: str | None = None
+) -> Figure:
+    """Median (line) and range (band) over seeds of best fitness against evaluations, per method.
+
+    ``unit``: the fitness' unit for the y label, where it has one ("m" for a physics body).
+    """
     budget = max(r.budget for r in results)
     top = results[0].max_fitness
     grid = np.linspace(0, budget, points)
@@ -41,12 +48,13 @@ def comparison_figure(results: Sequence[BaselineResult], *, title: str = "", poi
         colour = f"C{k}"
         ax.plot(x, np.nanmedian(v, 0), color=colour, lw=1.6, label=f"{method} ({len(runs)} seeds)")
         ax.fill_between(x, np.nanmin(v, 0), np.nanmax(v, 0), color=colour, alpha=0.15, lw=0)
-    ax.axhline(top, color="grey", ls="--", lw=1, label=f"maximum {top:g}")
-    ax.axhline(REACHED_SHARE * top, color="grey", ls=":", lw=1, label=f"{100 * REACHED_SHARE:g}% of maximum")
+    if top is not None:
+        ax.axhline(top, color="grey", ls="--", lw=1, label=f"maximum {top:g}")
+        ax.axhline(REACHED_SHARE * top, color="grey", ls=":", lw=1, label=f"{100 * REACHED_SHARE:g}% of maximum")
+        ax.set_ylim(0, 1.05 * top)
     ax.set_xlim(0, budget)
-    ax.set_ylim(0, 1.05 * top)
     ax.set_xlabel("evaluations (simulated candidates)")
-    ax.set_ylabel("best fitness so far")
+    ax.set_ylabel("best fitness so far" + (f" ({unit})" if unit else ""))
     ax.set_title(title, fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)

@@ -36,7 +36,8 @@ def run_grow(task: Task, *, seed: int, budget: int, method: str = "grow") -> Bas
     settings = task.with_seed(seed)
     first, lam = settings.es.mu + settings.es.lam, settings.es.lam
     plan = settings.growth
-    rec = Recorder(budget=budget, max_fitness=task.max_fitness)
+    top = task.max_fitness
+    rec = Recorder(budget=budget, max_fitness=top)
     if not rec.room_for(first):
         raise ValueError(f"budget={budget}: a module's first population alone needs {first} evaluations")
     frozen: dict[str, Any] = {"neurons": 0, "connections": 0, "best": -float("inf"), "modules": 0}
@@ -50,7 +51,8 @@ def run_grow(task: Task, *, seed: int, budget: int, method: str = "grow") -> Bas
     def on_generation(step: int, module_gen: int, es: ESState, fitness: torch.Tensor, evals_per_s: float) -> None:
         current["es"] = es
         rec.record(len(fitness), max(float(fitness.max()), es.best_fitness))
-        goes_on = module_gen < plan.generations and es.best_fitness < task.max_fitness
+        below_max = top is None or es.best_fitness < top  # no known maximum: only the plan ends a module
+        goes_on = module_gen < plan.generations and below_max
         if goes_on and rec.remaining < lam:
             raise BudgetSpent(f"{rec.remaining} evaluations left, the next generation needs {lam}")
 

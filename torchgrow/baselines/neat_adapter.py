@@ -26,7 +26,8 @@ or 1).  Hidden nodes are numbered after the outputs.
 **Budget.**  neat-python's ``Population.run`` calls the fitness function once a
 generation; the adapter stops the run once the next generation would exceed
 the evaluation budget, and neat-python itself stops at its fitness threshold,
-the body's maximum.  Configuration: the bundled ``neat.cfg`` (neat-python's
+the body's maximum (infinite for a body with no known maximum, a physics body:
+then only the budget stops it).  Configuration: the bundled ``neat.cfg`` (neat-python's
 usual recurrent settings), filled in from the task and the unit kind.
 **Seeding.** neat-python draws from Python's ``random`` module; the adapter seeds
 it with the run's seed just before ``neat.Population`` is made and restores the
@@ -58,11 +59,14 @@ def neat_config(
     pop_size: int,
     n_sensors: int,
     n_actuators: int,
-    max_fitness: float,
+    max_fitness: float | None,
     kind: str | Units = "sigmoid",
     template: Path | None = None,
 ) -> Any:
-    """A ``neat.Config`` from the bundled template, filled in for a body and a unit kind (read from a file)."""
+    """A ``neat.Config`` from the bundled template, filled in for a body and a unit kind (read from a file).
+
+    ``max_fitness`` None (no known maximum) sets an infinite fitness threshold: neat-python never stops by it.
+    """
     import neat
 
     u = units(kind) if isinstance(kind, str) else kind
@@ -73,7 +77,7 @@ def neat_config(
             pop_size=pop_size,
             num_inputs=n_sensors + 1,
             num_outputs=n_actuators,
-            fitness_threshold=repr(float(max_fitness)),
+            fitness_threshold=repr(float("inf") if max_fitness is None else float(max_fitness)),
             genome_section=u.genome_type.__name__,
             node_genes=u.node_genes,
             weight_genes=u.weight_genes,

@@ -5,6 +5,11 @@ evaluations needed to reach 95% of the maximum fitness (a run that never
 reached it counts as "not reached", above every number, so the median is
 honest when some seeds fail), how many seeds reached it, the final best
 fitness, the network size and the wall time.
+
+Without a known maximum (a physics body, ``max_fitness`` None) the 95% columns
+and the share of the maximum are not applicable: ``n/a`` in both the CSV and
+the markdown, never a number; the markdown then ranks the methods by their
+median final best fitness (metres forward for a physics body), best first.
 """
 
 from __future__ import annotations
@@ -35,6 +40,12 @@ RUN_COLUMNS = (
     "extra",
 )
 NOT_REACHED = "n.r."
+NOT_APPLICABLE = "n/a"
+"""A cell that has no meaning for the task: the maximum and the 95% criterion of a body with no known maximum."""
+
+
+def _opt(v: float | None, fmt: str = "{:.4f}") -> str:
+    return NOT_APPLICABLE if v is None else fmt.format(v)
 
 
 def _row(r: BaselineResult) -> list[str]:
@@ -47,9 +58,9 @@ def _row(r: BaselineResult) -> list[str]:
         str(r.evaluations),
         str(r.generations),
         f"{r.best_fitness:.4f}",
-        f"{r.max_fitness:.4f}",
-        f"{r.share_of_max:.4f}",
-        "" if reached is None else str(reached),
+        _opt(r.max_fitness),
+        _opt(r.share_of_max),
+        NOT_APPLICABLE if not r.has_max else "" if reached is None else str(reached),
         str(r.neurons),
         "" if r.connections is None else str(r.connections),
         f"{r.wall_s:.2f}",
@@ -96,20 +107,39 @@ def by_method(results: Sequence[BaselineResult]) -> dict[str, list[BaselineResul
     return groups
 
 
+def _has_max(runs: Sequence[BaselineResult]) -> bool:
+    return all(r.has_max for r in runs)
+
+
 def summary_rows(results: Sequence[BaselineResult], descriptions: dict[str, str]) -> list[list[str]]:
-    """Per method: what it is, neurons, reached share, evaluations to 95%, final best, % of max, used, wall s."""
+    """Per method: what it is, neurons, reached share, evaluations to 95%, final best, % of max, used, wall s.
+
+    Without a known maximum the reached share, evaluations to 95% and % of max are ``n/a``, the final best
+    has three decimals (millimetres of a physics body's metres), and the rows are ranked by the median final
+    best, best first; with a maximum they keep the methods' order.
+    """
+    groups = list(by_method(results).items())
+    if not _has_max(results):
+        groups.sort(key=lambda item: -statistics.median(r.best_fitness for r in item[1]))
     rows = []
-    for method, runs in by_method(results).items():
-        reach = [float("inf") if r.evals_to_reached is None else float(r.evals_to_reached) for r in runs]
+    for method, runs in groups:
+        if _has_max(runs):
+            reach = [float("inf") if r.evals_to_reached is None else float(r.evals_to_reached) for r in runs]
+            reached = f"{sum(not math.isinf(v) for v in reach)}/{len(runs)}"
+            to_95, best = span(reach), span([r.best_fitness for r in runs], "{:.1f}")
+            of_max = span([100 * (r.share_of_max or 0.0) for r in runs], "{:.1f}")
+        else:
+            reached = to_95 = of_max = NOT_APPLICABLE
+            best = span([r.best_fitness for r in runs], "{:.3f}")
         rows.append(
             [
                 method,
                 descriptions.get(method, ""),
                 span([r.neurons for r in runs]),
-                f"{sum(not math.isinf(v) for v in reach)}/{len(runs)}",
-                span(reach),
-                span([r.best_fitness for r in runs], "{:.1f}"),
-                span([100 * r.share_of_max for r in runs], "{:.1f}"),
+                reached,
+                to_95,
+                best,
+                of_max,
                 span([r.evaluations for r in runs]),
                 span([r.wall_s for r in runs], "{:.1f}"),
             ]
@@ -141,25 +171,42 @@ def markdown(
     total_s: float | None = None,
     jobs: int = 1,
     cores: int | None = None,
+    unit: str | None = None,
 ) -> str:
-    """The comparison as a markdown page: the setting, then one row per method (median (range) over seeds)."""
+    """The comparison as a markdown page: the setting, then one row per method (median (range) over seeds).
+
+    ``unit``: the fitness' unit where it has one ("m" for a physics body), shown with the final best.
+    """
     first = results[0]
     seeds = sorted({r.seed for r in results})
+    has_max = _has_max(results)
+    measure = f" ({unit})" if unit else ""
+    if has_max:
+        top = f"Maximum fitness {first.max_fitness:g}"
+        criterion = (
+            f"`evaluations to 95%`: simulated candidates until the best first reached {100 * REACHED_SHARE:g}% of "
+            f"the maximum; `{NOT_REACHED}` = not reached within the budget (counted above every number)."
+        )
+    else:
+        top = f"No known maximum fitness{measure}"
+        criterion = (
+            f"The body has no known maximum, so `reached 95%`, `evaluations to 95%` and `% of max` are "
+            f"`{NOT_APPLICABLE}`; the methods are ranked by their median final best fitness{measure}, best first."
+        )
+    header = [f"final best{measure}" if h == "final best" else h for h in SUMMARY_HEADER]
     lines = [
         f"# Baselines on `{task}`",
         "",
-        f"{description}. Maximum fitness {first.max_fitness:g}; budget {first.budget} evaluations per run; "
+        f"{description}. {top}; budget {first.budget} evaluations per run; "
         f"seeds {', '.join(map(str, seeds))}; device {device}; "
         + (f"{jobs} runs at a time (one torch thread each)" if jobs > 1 else "one run at a time")
         + (f" on {cores} CPU cores" if cores else "")
         + (f"; {total_s / 60:.1f} minutes for the whole comparison." if total_s is not None else "."),
         "",
-        f"Generated by `{command}`. Every cell: median (range) over the seeds. "
-        f"`evaluations to 95%`: simulated candidates until the best first reached {100 * REACHED_SHARE:g}% of the "
-        f"maximum; `{NOT_REACHED}` = not reached within the budget (counted above every number).",
+        f"Generated by `{command}`. Every cell: median (range) over the seeds. {criterion}",
         "",
-        "| " + " | ".join(SUMMARY_HEADER) + " |",
-        "|" + "---|" * len(SUMMARY_HEADER),
+        "| " + " | ".join(header) + " |",
+        "|" + "---|" * len(header),
     ]
     rows = summary_rows(results, descriptions)
     lines += ["| " + " | ".join(c.replace("|", "\\|") for c in row) + " |" for row in rows]

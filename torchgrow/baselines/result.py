@@ -39,7 +39,7 @@ class BaselineResult:
     task: str
     seed: int
     budget: int
-    max_fitness: float
+    max_fitness: float | None
     curve: list[tuple[int, float]]
     evaluations: int
     generations: int
@@ -50,25 +50,40 @@ class BaselineResult:
     extra: dict[str, Any] = field(default_factory=dict)
 
     @property
-    def share_of_max(self) -> float:
-        """Best fitness as a share of the maximum."""
+    def has_max(self) -> bool:
+        """Whether the body has a known maximum fitness (the 95% criterion applies)."""
+        return self.max_fitness is not None
+
+    @property
+    def share_of_max(self) -> float | None:
+        """Best fitness as a share of the maximum, None without a known maximum."""
+        if self.max_fitness is None:
+            return None
         return self.best_fitness / self.max_fitness if self.max_fitness else 1.0
 
     @property
     def evals_to_reached(self) -> int | None:
-        """Evaluations after which the best first reached 95% of the maximum, None if it never did."""
+        """Evaluations after which the best first reached 95% of the maximum.
+
+        None if it never did, or if there is no known maximum (see ``has_max``).
+        """
+        if self.max_fitness is None:
+            return None
         target = REACHED_SHARE * self.max_fitness
         return next((e for e, f in self.curve if f >= target), None)
 
 
 class Recorder:
-    """Counts evaluations against the budget and keeps the best-so-far curve."""
+    """Counts evaluations against the budget and keeps the best-so-far curve.
 
-    def __init__(self, *, budget: int, max_fitness: float) -> None:
+    ``max_fitness`` None (no known maximum): the run is never ``solved`` early, only the budget stops it.
+    """
+
+    def __init__(self, *, budget: int, max_fitness: float | None) -> None:
         if isinstance(budget, bool) or not isinstance(budget, int) or budget < 1:
             raise ValueError(f"budget={budget!r}: expected a whole number of evaluations >= 1")
         self.budget = budget
-        self.max_fitness = float(max_fitness)
+        self.max_fitness = None if max_fitness is None else float(max_fitness)
         self.evaluations = 0
         self.generations = 0
         self.best = -float("inf")
@@ -81,8 +96,8 @@ class Recorder:
 
     @property
     def solved(self) -> bool:
-        """Whether the best reached the body's maximum fitness."""
-        return self.best >= self.max_fitness
+        """Whether the best reached the body's maximum fitness (never, without a known maximum)."""
+        return self.max_fitness is not None and self.best >= self.max_fitness
 
     def room_for(self, batch: int) -> bool:
         """Whether a batch of ``batch`` candidates may still be evaluated (budget left, maximum not reached)."""

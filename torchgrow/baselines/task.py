@@ -9,13 +9,18 @@ Two numbers derived from the growth plan tie the methods together:
 
 * ``grown_size``: the neurons of the modules the plan lists (biped walk 2:2:3
   = 7, quadruped trot 5:3:2:4:4:5 = 23, the thesis' final networks of 6.2 and
-  6.3); the size of ``fixed_es``' network.  Extra modules a plan allows past
+  6.3; the MuJoCo trot 4:2:2:2 = 10); the size of ``fixed_es``' network.  Extra modules a plan allows past
   its list (``max_modules``, for seeds that have not mastered the body yet) are
   not counted: the fixed peers get the thesis' network;
 * ``plan_budget``: the evaluations of the listed modules, each evolved for all
   its generations (mu + lambda, then lambda per generation): 92,100 for the
-  biped walk, 184,200 for the trot; the default evaluation budget of every
+  biped walk, 184,200 for the trot, 23,040 for the MuJoCo trot (mu 20,
+  lambda 140, 40 generations); the default evaluation budget of every
   method.  Growth may run out of it before its extra modules (``max_modules``).
+
+``mujoco_trot`` is a physics body (``torchgrow.bodies.mujoco``): closed loop,
+fitness in metres forward, no known maximum (``max_fitness`` None), so its
+comparison ranks the methods by their final best fitness.
 
 Only single-stage tasks are supported: a fixed network cannot be deconstrained
 (5.5), so a curriculum has no fixed-topology counterpart yet.
@@ -36,6 +41,8 @@ TASKS: dict[str, str] = {
     "biped_walk": "biped walk {L},{R}, 180 positions, range 1, SADM (6.2, Fig. 6-10)",
     "quadruped_trot": "quadruped trot {FL,RR},{FR,RL}, hips only, SADM (6.3, Fig. 6-13, C.1)",
     "vision_3x3": "vision stage 2, the 3x3 block and its 4 patterns, McCulloch-Pitts neurons (8.2, Fig. 8-8)",
+    "mujoco_trot": "MuJoCo quadruped, 1-DOF hips on the 50-position pulse actuator, SADM, metres forward in 5 s "
+    "(physics, beyond the thesis)",
 }
 """Task name (an experiment config) -> what it is."""
 
@@ -53,9 +60,15 @@ class Task:
         return self.settings.body
 
     @property
-    def max_fitness(self) -> float:
-        """The body's theoretical maximum fitness."""
-        return float(self.settings.body.max_fitness)
+    def max_fitness(self) -> float | None:
+        """The body's theoretical maximum fitness, None where none is known (a physics body)."""
+        top = self.settings.body.max_fitness
+        return None if top is None else float(top)
+
+    @property
+    def fitness_unit(self) -> str | None:
+        """The unit of the body's fitness where it has one: "m" (metres forward) for a physics body."""
+        return "m" if self.settings.body.describe().get("physics") else None
 
     @property
     def grown_size(self) -> int:

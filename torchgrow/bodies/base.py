@@ -122,6 +122,10 @@ class Body(ABC):
         """The keyword arguments that rebuild this body (``make_body(name, **settings)``)."""
         return {"steps": self.steps}
 
+    def report(self, positions: torch.Tensor, extras: dict[str, torch.Tensor]) -> dict[str, Any]:
+        """Measurements of one candidate's episode for its summary (``positions`` (T, J)); none by default."""
+        return {}
+
     def for_module(self, best: float) -> Body:
         """The body the next module of a stage is evolved on, given the stage's best fitness so far.
 

@@ -1,30 +1,37 @@
 """``torchgrow-compare`` / ``python scripts/compare.py task=biped_walk``: growth against its peers (thesis 6.5).
 
 Runs the methods of ``torchgrow.baselines.METHODS`` (growth, the fixed-topology
-ES on two network sizes, CMA-ES, NEAT; NEAT with SADM nodes on request) on one task with the same evaluation
-budget and the same seeds, and writes into the output directory:
+ES on two network sizes, CMA-ES, NEAT; NEAT with SADM nodes and the open-loop
+sinusoidal CPG on request) on one task with the same evaluation budget and the
+same seeds, and writes into the output directory:
 
 * ``compare.csv``: one row per method x seed (evaluations, best fitness,
-  evaluations to 95% of the maximum, neurons, connections, wall time);
+  evaluations to 95% of the maximum, neurons, connections, wall time); a task
+  with no known maximum (``mujoco_trot``, a physics body) has ``n/a`` for the
+  maximum, the share of it and the evaluations to 95%, and its markdown ranks
+  the methods by final best fitness (metres);
 * ``compare_curves.csv``: every run's best fitness after every batch;
 * ``compare.md``: per method the median and range over seeds;
 * ``compare.png``: best fitness against evaluations, median line and range band per method.
 
 Settings are ``key=value`` words:
 
-* ``task=NAME`` (required): ``biped_walk``, ``quadruped_trot`` or ``vision_3x3``;
+* ``task=NAME`` (required): ``biped_walk``, ``quadruped_trot``, ``vision_3x3`` or ``mujoco_trot``;
 * ``methods=a,b`` (default: grow, fixed_es, fixed_es_2n, cmaes, neat; ``all``
-  adds the supplementary ``neat_sadm``); ``seeds=0,1,2`` or ``seeds=0-4`` (default 0-4);
+  adds the supplementary ``neat_sadm`` and ``cpg``, the latter on legged
+  bodies only); ``seeds=0,1,2`` or ``seeds=0-4`` (default 0-4);
 * ``budget=N`` evaluations per run (default: what the modules the task's plan
   lists may use, ``Task.plan_budget``: 92100 for the biped walk, 184200 for
-  the trot, 242800 for the vision task);
+  the trot, 242800 for the vision task, 23040 for the MuJoCo trot);
 * ``out=DIR`` (default ``runs/compare/<task>``); ``device=cpu|cuda``;
 * ``jobs=N`` (default 1): run N method x seed runs at a time, each in its own
   worker process with one torch thread.  The batched engine's tensors are small
   (hundreds of candidates by tens of neurons), so two single-threaded runs on
   two cores do about twice the work of one run on both.  Every run draws only
   from its own seeded generators, so its numbers do not depend on ``jobs``
-  (the tests check it); its ``wall_s`` is its own time in its worker.
+  (the tests check it); its ``wall_s`` is its own time in its worker.  A
+  physics body's MuJoCo batch runs on one thread in each worker
+  (``body.threads=1``; its results are the same at any thread count).
 
 ``--quick`` is a smoke run (seeds 0 and 1, budget 2100) unless the words say
 otherwise.  A directory that already holds a ``compare.csv`` is refused: nothing
@@ -154,6 +161,10 @@ def plan(words: list[str], *, quick: bool = False) -> Plan:
         if budget < 1:
             raise CompareError(f"budget={budget}: expected a whole number of evaluations >= 1")
     for m in methods:
+        unsupported = METHODS[m].unsupported(task)
+        if unsupported:
+            raise CompareError(f"method {m!r} cannot run task={name!r}: {unsupported}")
+    for m in methods:
         first = METHODS[m].first_batch(task)
         if budget < first:
             raise CompareError(f"budget={budget}: method {m!r} evaluates {first} candidates in its first generation")
@@ -169,11 +180,22 @@ def plan(words: list[str], *, quick: bool = False) -> Plan:
 
 def _line(r: BaselineResult) -> str:
     reached = r.evals_to_reached
+    if r.max_fitness is None:
+        best, at_95 = f"best {r.best_fitness:g} (no known maximum)", "95% n/a"
+    else:
+        best = f"best {r.best_fitness:g} / {r.max_fitness:g}"
+        at_95 = "95% not reached" if reached is None else f"95% at {reached}"
     return (
-        f"{r.task} {r.method} seed {r.seed}: best {r.best_fitness:g} / {r.max_fitness:g} "
-        f"after {r.evaluations} evaluations, 95% "
-        f"{'not reached' if reached is None else f'at {reached}'}, {r.neurons} neurons, {r.wall_s:.1f} s"
+        f"{r.task} {r.method} seed {r.seed}: {best} after {r.evaluations} evaluations, {at_95}, "
+        f"{r.neurons} neurons, {r.wall_s:.1f} s"
     )
+
+
+def worker_overrides(p: Plan) -> tuple[str, ...]:
+    """The overrides a worker composes its task with: the plan's, and one MuJoCo thread for a physics body."""
+    if "threads" in p.task.body.settings():
+        return (*p.overrides, "body.threads=1")
+    return p.overrides
 
 
 _WORKER_TASK: Task | None = None
@@ -229,7 +251,7 @@ def compare(p: Plan, *, stream: TextIO | None = None) -> list[BaselineResult]:
             max_workers=min(p.jobs, len(runs)),
             mp_context=context,
             initializer=_worker_init,
-            initargs=(p.task.name, p.overrides),
+            initargs=(p.task.name, worker_overrides(p)),
         ) as pool,
     ):
         futures = {pool.submit(_worker_run, m, s, p.budget): (m, s) for m, s in runs}
@@ -263,17 +285,19 @@ def write(p: Plan, results: list[BaselineResult], *, command: str, total_s: floa
             total_s=total_s,
             jobs=p.jobs,
             cores=os.cpu_count(),
+            unit=p.task.fitness_unit,
         ),
     )
     title = f"{p.task.name}: best fitness against evaluations, median and range over seeds {p.seeds}"
-    save_figure(comparison_figure(results, title=title), paths[3])
+    save_figure(comparison_figure(results, title=title, unit=p.task.fitness_unit), paths[3])
     return paths
 
 
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="torchgrow-compare",
-        description="Run growth, fixed-topology ES, CMA-ES and NEAT on one task with one budget (CSV, markdown, PNG).",
+        description="Run growth, fixed-topology ES, CMA-ES, NEAT and a CPG on one task with one budget "
+        "(CSV, markdown, PNG).",
         epilog=f"keys: {', '.join(KEYS)}; tasks: {', '.join(TASKS)}; methods: {', '.join(METHODS)}",
     )
     p.add_argument("settings", nargs="*", metavar="key=value", help="e.g. task=biped_walk seeds=0-4 budget=92100")
@@ -291,9 +315,11 @@ def run(argv: list[str] | None = None, *, stream: TextIO | None = None) -> int:
     except CompareError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
+    top = p.task.max_fitness
     print(
         f"compare on {p.task.name}: methods {', '.join(p.methods)}; seeds {p.seeds}; budget {p.budget} "
-        f"evaluations; max fitness {p.task.max_fitness:g}; {p.jobs} job{'s' if p.jobs > 1 else ''}; out {p.out}",
+        f"evaluations; max fitness {'n/a' if top is None else f'{top:g}'}; {p.jobs} job{'s' if p.jobs > 1 else ''}; "
+        f"out {p.out}",
         file=out,
         flush=True,
     )

@@ -30,8 +30,9 @@ A body whose torso tilts more than 60 degrees from upright has flipped: it stops
 scoring, keeping the displacement it had then.  There is no exact maximum
 (``max_fitness`` is None): growth stops by patience.  ``Rollout.positions`` are
 the hips' measured angles on the counter's scale (0..N), so the leg traces read
-as the step-counting legs' do; ``Rollout.extras`` carries ``flipped`` and
-``speed`` (m/s).
+as the step-counting legs' do; ``Rollout.extras`` carries ``flipped``,
+``distance`` (the torso's final displacement, flipped or not) and ``speed``
+(the fitness per second, m/s).
 """
 
 from __future__ import annotations
@@ -47,6 +48,41 @@ from torchgrow.bodies.base import Body, Episode, Rollout
 from torchgrow.bodies.mujoco.model import TIMESTEP, ModelSpec, biped_spec, build, quadruped_spec
 
 SENSORS = ("hip", "contact", "tilt")
+STRIDE_SHARE = 0.25
+"""A backward hip swing counts as a stroke when it covers at least this share of the range (less is a shuffle)."""
+MIN_STROKES = 2
+"""A gait strides when every leg makes at least this many strokes in the episode (one is a lunge)."""
+
+
+def power_strokes(trace: np.ndarray, least: float) -> list[float]:
+    """The backward swings of a hip trace (positions, 0 forward) of at least ``least`` positions (5.4).
+
+    Turning points are found with a hysteresis of ``least / 2`` so that jitter
+    does not split a swing; each swing from a low turning point to the next high
+    one is a stroke if it covers ``least`` or more.  Returns the stroke lengths.
+    """
+    if len(trace) == 0:
+        return []
+    hyst = least / 2
+    out: list[float] = []
+    low = high = float(trace[0])
+    rising = True
+    for v in map(float, trace[1:]):
+        if rising:
+            if v > high:
+                high = v
+            elif high - v >= hyst:  # turned forward: the backward swing low -> high ended
+                if high - low >= least:
+                    out.append(high - low)
+                rising, low = False, v
+        else:
+            if v < low:
+                low = v
+            elif v - low >= hyst:  # turned back
+                rising, high = True, v
+    if rising and high - low >= least:
+        out.append(high - low)
+    return out
 FLIP_COS = math.cos(math.radians(60.0))
 """A torso whose up axis has a vertical component below this (tilted past 60 degrees) has flipped."""
 
@@ -165,6 +201,30 @@ class PhysicsLegged(Body):
         """The hip counter's positions (the leg traces' scale)."""
         return self.positions
 
+    def report(self, positions: torch.Tensor, extras: dict[str, torch.Tensor]) -> dict[str, Any]:
+        """Distance, speed, flip and each leg's strokes in the episode of one candidate (a stride, not a shuffle).
+
+        A *stroke* is a backward swing of the measured hip angle from a turning
+        point to the next that covers at least ``STRIDE_SHARE`` of the hip's
+        range (``power_strokes``); the gait *strides* when every leg makes at
+        least ``MIN_STROKES`` of them (one is a lunge, smaller swings a shuffle).
+        ``hip_sweep``: the share of its range each hip covered in the episode.
+        """
+        pos = positions.detach().cpu().double().numpy()
+        sweep = (pos.max(0) - pos.min(0)) / self.positions if len(pos) else np.zeros(len(self.legs))
+        strokes = [power_strokes(pos[:, j], STRIDE_SHARE * self.positions) for j in range(pos.shape[1])]
+        distance = float(extras["distance"][0])
+        lengths = [x for leg in strokes for x in leg]
+        return {
+            "distance_m": round(distance, 4),
+            "speed_m_s": round(distance / (self.steps * self.seconds_per_step), 4),
+            "flipped": bool(extras["flipped"][0]),
+            "hip_sweep": {leg: round(float(v), 3) for leg, v in zip(self.legs, sweep, strict=True)},
+            "strokes": {leg: len(k) for leg, k in zip(self.legs, strokes, strict=True)},
+            "mean_stroke": round(float(np.mean(lengths)), 2) if lengths else 0.0,
+            "strides": all(len(k) >= MIN_STROKES for k in strokes),
+        }
+
     def describe(self) -> dict:
         """Body description: legs, actuator, DOF, timing, sensors."""
         return {
@@ -265,7 +325,11 @@ class PhysicsEpisode(Episode):
         return Rollout(
             f,
             torch.from_numpy(scale.astype(np.float32)).to(self.device),
-            extras={"flipped": torch.from_numpy(flipped).to(self.device), "speed": f / seconds},
+            extras={
+                "flipped": torch.from_numpy(flipped).to(self.device),
+                "distance": torch.from_numpy(moved.astype(np.float32)).to(self.device),
+                "speed": f / seconds,
+            },
         )
 
 
