@@ -139,7 +139,8 @@ def run_closed_loop(cand: Candidates, model: NeuronModel, steps: int, episode: E
     At step k each neuron hears ``W_n y(k-1) + W_s x(k)`` with ``x(k)`` the
     sensors the episode gave after its step k-1 (at k = 0 its start sensors);
     the output neurons' spikes of step k then drive the episode's step k.
-    Whole-population tensor ops inside the loop, as in ``run_network``.
+    Whole-population tensor ops inside the loop, as in ``run_network``, on one
+    CPU thread (restored after): more would contend with the body's own threads.
     """
     w_n, w_s = cand.w_n, cand.w_s
     p, n = w_n.shape[0], w_n.shape[1]
@@ -154,13 +155,18 @@ def run_closed_loop(cand: Candidates, model: NeuronModel, steps: int, episode: E
     ys = record.unbind(0)
     sel = _output_selector(cand.outputs)
     x = episode.sensors
-    for k in range(steps):
-        if ws_t is None or x is None:
-            torch.bmm(ys[k], w_t, out=s)
-        else:
-            torch.baddbmm(torch.bmm(x.to(dt).unsqueeze(1), ws_t), ys[k], w_t, out=s)
-        _, state = model.step(s, params, state, out=ys[k + 1])
-        x = episode.step(ys[k + 1][:, 0, sel] > FIRING_LEVEL)
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)  # small per-step ops: torch's idle workers would spin on the cores the body's physics uses
+    try:
+        for k in range(steps):
+            if ws_t is None or x is None:
+                torch.bmm(ys[k], w_t, out=s)
+            else:
+                torch.baddbmm(torch.bmm(x.to(dt).unsqueeze(1), ws_t), ys[k], w_t, out=s)
+            _, state = model.step(s, params, state, out=ys[k + 1])
+            x = episode.step(ys[k + 1][:, 0, sel] > FIRING_LEVEL)
+    finally:
+        torch.set_num_threads(threads)
     return record[1:, :, 0]
 
 

@@ -1,16 +1,18 @@
-"""The comparison's result, tables and curve sampling."""
+"""The comparison's result, tables and curve sampling, with and without a known maximum fitness."""
 
 from __future__ import annotations
 
 import csv
 import io
 
+import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
 from torchgrow.baselines import BudgetSpent, Recorder
-from torchgrow.baselines.figure import best_on_grid
-from torchgrow.baselines.report import RUN_COLUMNS, runs_csv, span, summary_rows
+from torchgrow.baselines.figure import best_on_grid, comparison_figure
+from torchgrow.baselines.report import RUN_COLUMNS, markdown, runs_csv, span, summary_rows
+from torchgrow.cli.compare import _line
 
 
 def _result(method: str, seed: int, bests: list[float], *, top: float = 100.0):
@@ -50,3 +52,39 @@ def test_summary_counts_unreached_seeds_above_every_number():
 def test_curve_on_a_grid_is_a_step_function_nan_before_the_first_batch():
     got = best_on_grid([(10, 1.0), (30, 5.0)], np.array([0, 10, 29, 30, 99]))
     assert np.isnan(got[0]) and list(got[1:]) == [1.0, 1.0, 5.0, 5.0]
+
+
+def _metres(method: str, seed: int, bests: list[float]):
+    rec = Recorder(budget=10 * len(bests), max_fitness=None)
+    for b in bests:
+        rec.record(10, b)
+    return rec.result(method=method, task="mujoco_trot", seed=seed, neurons=0, connections=None, wall_s=1.0)
+
+
+def test_without_a_maximum_the_95_percent_columns_are_not_applicable_and_methods_rank_by_best():
+    rec = Recorder(budget=30, max_fitness=None)
+    rec.record(10, 1e9)
+    assert not rec.solved and rec.room_for(20)  # no maximum: only the budget stops a run
+    runs = [_metres("slow", 0, [0.1, 0.2]), _metres("fast", 0, [0.5, 1.25]), _metres("fast", 1, [-0.2, 0.75])]
+    assert (runs[0].share_of_max, runs[0].evals_to_reached, runs[0].has_max) == (None, None, False)
+    rows = list(csv.DictReader(io.StringIO(runs_csv(runs))))
+    assert all(r["max_fitness"] == r["share_of_max"] == r["evals_to_95"] == "n/a" for r in rows)
+    assert rows[1]["best_fitness"] == "1.2500"
+    fast, slow = summary_rows(runs, {})
+    assert fast[0] == "fast" and slow[0] == "slow"  # ranked by the median final best, best first
+    assert fast[3:7] == ["n/a", "n/a", "1.000 (0.750-1.250)", "n/a"] and slow[5] == "0.200"
+    md = markdown(runs, task="mujoco_trot", description="d", descriptions={}, command="c", device="cpu", unit="m")
+    assert "No known maximum fitness (m)" in md and "| final best (m) |" in md
+    assert "None" not in md and "nan" not in md and "inf" not in md
+    assert "best 1.25 (no known maximum)" in _line(runs[1]) and "95% n/a" in _line(runs[1])
+    fig = comparison_figure(runs, unit="m")
+    assert fig.axes[0].get_ylabel() == "best fitness so far (m)" and fig.axes[0].get_ylim()[0] < 0
+    plt.close(fig)
+
+
+def test_with_a_maximum_the_markdown_keeps_its_numbers_and_method_order():
+    runs = [_result("b", 0, [10]), _result("a", 0, [96])]
+    md = markdown(runs, task="t", description="d", descriptions={}, command="c", device="cpu")
+    assert "Maximum fitness 100;" in md and "| final best |" in md
+    assert [line.split(" | ")[0][2:] for line in md.splitlines() if line.startswith("| ")][1:] == ["b", "a"]
+    assert "best 96 / 100" in _line(runs[1]) and "95% at 10" in _line(runs[1])

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import pytest
 
 from torchgrow.baselines import DEFAULT_METHODS, METHODS, TASKS, load_task
@@ -37,3 +39,31 @@ def test_every_method_evaluates_on_the_vision_task(method):
     assert 0 < r.evaluations <= 1500 and r.max_fitness == 40.0
     assert r.best_fitness in (0.0, 10.0, 20.0, 30.0, 40.0)  # 10 per pattern whose whole leg pattern is right
     assert r.best_fitness >= 10.0  # every method answers at least one pattern right within the budget
+
+
+def test_the_mujoco_trot_has_no_known_maximum():
+    task = load_task("mujoco_trot")
+    assert "mujoco_trot" in TASKS and task.body.name == "mujoco_quadruped" and task.body.stepwise
+    assert task.max_fitness is None and task.fitness_unit == "m"
+    assert (task.grown_size, task.plan_budget) == (10, 4 * (20 + 140 + 40 * 140))
+
+
+@pytest.mark.parametrize("method", ["grow", "fixed_es", "cmaes", "neat", "cpg"])
+def test_every_method_evaluates_on_the_mujoco_trot(method):
+    pytest.importorskip("mujoco")
+    overrides = ["es.mu=10", "es.lam=40", "growth.generations=2", "body.steps=20", "body.threads=1"]
+    task = load_task("mujoco_trot", overrides=overrides)
+    r = METHODS[method](task, seed=0, budget=300)
+    assert 0 < r.evaluations <= 300 and r.curve[-1][0] == r.evaluations
+    assert r.max_fitness is None and r.evals_to_reached is None and math.isfinite(r.best_fitness)
+
+
+@pytest.mark.parametrize("method", ["fixed_es", "neat", "cpg"])
+def test_methods_run_a_physics_body_with_sensors(method):
+    """Networks hear the sensors closed loop (``engine.simulate``); the open-loop CPG plays its commands."""
+    pytest.importorskip("mujoco")
+    overrides = ["es.mu=10", "es.lam=40", "body.steps=20", "body.threads=1", "body.sensors=[hip,tilt]"]
+    task = load_task("mujoco_trot", overrides=overrides)
+    assert task.body.n_sensors == 6
+    r = METHODS[method](task, seed=0, budget=200)
+    assert 0 < r.evaluations <= 200 and math.isfinite(r.best_fitness)

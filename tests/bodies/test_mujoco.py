@@ -52,19 +52,22 @@ def test_firing_moves_the_hip_back_one_position_a_step_and_silence_forward():
 
 
 def test_a_scripted_trot_moves_forward_and_the_reversed_lift_moves_back():
-    one = make_body("mujoco_quadruped", dof=1, threads=1).rollout(trot(500))
-    assert float(one.fitness[0]) > 0.05 and not bool(one.extras["flipped"][0])
+    one = make_body("mujoco_quadruped", dof=1, threads=1).rollout(trot(500, half=25))
+    assert float(one.fitness[0]) > 0.5 and not bool(one.extras["flipped"][0])  # measured 1.10 m in 5 s
     two = make_body("mujoco_quadruped", dof=2, threads=1)
-    forward = float(two.rollout(trot(500, dof=2)).fitness[0])
-    back = float(two.rollout(trot(500, dof=2, lift_on_swing=False)).fitness[0])
-    assert forward > 0.05 and back < 0.0  # feet up on the swing: forward; up on the power stroke: backward
+    forward = float(two.rollout(trot(500, dof=2, half=25)).fitness[0])
+    back = float(two.rollout(trot(500, dof=2, half=25, lift_on_swing=False)).fitness[0])
+    assert forward > 0.5 and back < -0.2  # feet up on the swing: forward; up on the power stroke: backward
+    lunge = torch.zeros(500, 1, 4, dtype=torch.bool)
+    lunge[:, 0, [0, 3]] = True  # one pair strokes back once and stays there: a lunge, not a gait
+    assert float(make_body("mujoco_quadruped", threads=1).rollout(lunge).fitness[0]) < 0.15
     still = make_body("mujoco_quadruped", dof=1, threads=1).rollout(torch.zeros(300, 1, 4, dtype=torch.bool))
     assert abs(float(still.fitness[0])) < 0.01  # hips parked fully forward: the body stays put
 
 
 def test_the_mudskipper_drags_itself_forward():
-    roll = make_body("mujoco_biped", threads=1).rollout(trot(500, legs=2))
-    assert float(roll.fitness[0]) > 0.03 and not bool(roll.extras["flipped"][0])
+    roll = make_body("mujoco_biped", threads=1).rollout(trot(500, legs=2, half=25))
+    assert float(roll.fitness[0]) > 0.3 and not bool(roll.extras["flipped"][0])
 
 
 def test_a_flipped_body_stops_scoring():
@@ -156,4 +159,4 @@ def test_power_strokes_count_full_backward_swings_not_shuffles_or_one_lunge():
     body = make_body("mujoco_quadruped", threads=1)
     roll = body.rollout(trot(500))
     gait = body.report(roll.positions[:, 0], {k: v[:1] for k, v in roll.extras.items()})
-    assert gait["strides"] and min(gait["strokes"].values()) >= 4  # the scripted trot: 5 cycles of 50 steps
+    assert gait["strides"] and min(gait["strokes"].values()) >= 4  # the scripted trot: 5 cycles of 100 steps

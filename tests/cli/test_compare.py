@@ -11,8 +11,9 @@ from pathlib import Path
 import matplotlib.image as mpimg
 import pytest
 
-from torchgrow.baselines import DEFAULT_METHODS
-from torchgrow.cli.compare import OUTPUTS, run
+from torchgrow.baselines import DEFAULT_METHODS, METHODS, load_task
+from torchgrow.cli import compare as compare_cli
+from torchgrow.cli.compare import OUTPUTS, plan, run, worker_overrides
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -97,6 +98,7 @@ def test_an_existing_comparison_is_never_overwritten(quick, capsys):
         (["task=biped_walk", "device=tpu"], "device='tpu'"),
         (["task=biped_walk", "jobs=0"], "jobs='0': expected a whole number of worker processes >= 1"),
         (["task=biped_walk", "jobs=two"], "jobs='two'"),
+        (["task=vision_3x3", "methods=grow,cpg"], "method 'cpg' cannot run task='vision_3x3': body 'vision' has no"),
     ],
 )
 def test_bad_input_exits_2_with_a_one_line_message_and_writes_nothing(tmp_path, capsys, words, message):
@@ -109,3 +111,41 @@ def test_bad_input_exits_2_with_a_one_line_message_and_writes_nothing(tmp_path, 
 def test_the_script_reports_bad_input_with_a_nonzero_exit():
     proc = _script("task=walk_on_water")
     assert proc.returncode == 2 and "unknown task" in proc.stderr and not proc.stdout
+
+
+def test_a_tiny_mujoco_trot_comparison_reports_no_maximum_as_not_applicable(tmp_path, monkeypatch):
+    """grow and cpg on the physics trot (40 steps, one MuJoCo thread): rows for both, n/a, no None or nan."""
+    pytest.importorskip("mujoco")
+    pytest.importorskip("cma")
+
+    def short(name, *, overrides=None):
+        return load_task(name, overrides=[*(overrides or []), "body.steps=40", "body.threads=1"])
+
+    monkeypatch.setattr(compare_cli, "load_task", short)
+    out = tmp_path / "trot"
+    stream = io.StringIO()
+    assert run(["task=mujoco_trot", "methods=grow,cpg", "seeds=0", "budget=300", f"out={out}"], stream=stream) == 0
+    printed = stream.getvalue()
+    assert "max fitness n/a" in printed and "(no known maximum)" in printed and "None" not in printed
+    rows = list(csv.DictReader(io.StringIO((out / "compare.csv").read_text())))
+    assert [(r["method"], r["seed"]) for r in rows] == [("grow", "0"), ("cpg", "0")]
+    for r in rows:
+        assert r["max_fitness"] == r["share_of_max"] == r["evals_to_95"] == "n/a"
+        assert 0 < int(r["evaluations"]) <= 300 and float(r["best_fitness"]) > -1
+    md = (out / "compare.md").read_text()
+    assert "No known maximum fitness (m)" in md and not any(word in md for word in ("None", "nan", "inf"))
+    table = [line for line in md.splitlines() if line.startswith("| ")]
+    assert sorted(line.split(" | ")[0][2:] for line in table[1:]) == ["cpg", "grow"]
+    assert mpimg.imread(out / "compare.png").shape[0] > 200
+
+
+def test_workers_run_a_physics_body_on_one_mujoco_thread_each(tmp_path):
+    p = plan(["task=mujoco_trot", "jobs=2", f"out={tmp_path / 'o'}"])
+    assert worker_overrides(p)[-1] == "body.threads=1" and p.task.body.threads == 0
+    assert load_task("mujoco_trot", overrides=list(worker_overrides(p))).body.threads == 1
+    assert worker_overrides(plan(["task=biped_walk", "jobs=2", f"out={tmp_path / 'b'}"])) == ()
+
+
+def test_all_methods_leave_out_those_a_task_cannot_run(tmp_path):
+    assert "cpg" not in plan(["task=vision_3x3", "methods=all", f"out={tmp_path / 'v'}"]).methods
+    assert plan(["task=biped_walk", "methods=all", f"out={tmp_path / 'b'}"]).methods == list(METHODS)

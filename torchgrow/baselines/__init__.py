@@ -15,7 +15,16 @@ and returns a ``BaselineResult``:
   connection on (``cmaes.py``);
 * ``neat``: NEAT (neat-python) with recurrent networks of its own sigmoid
   nodes, run through an adapter on the same batched engine (``neat_adapter.py``);
-* ``neat_sadm``: the same NEAT search with SADM neurons as nodes (``neat_units.py``).
+* ``neat_sadm``: the same NEAT search with SADM neurons as nodes (``neat_units.py``);
+* ``cpg``: the peer from outside the thesis, the standard baseline of legged
+  robotics: an open-loop sinusoidal oscillator per leg (frequency, amplitude,
+  phase) searched by CMA-ES, driving the same pulse actuator (``cpg.py``);
+  legged bodies only.
+
+A method that cannot run on a task says why (``Method.unsupported``), before
+anything runs.  Every method scores through the batched engine's ``simulate``
+(closed loop on a ``stepwise`` physics body, its sensors included) except
+``cpg``, which plays its commands open loop through ``body.rollout``.
 
 The peers ``cma`` and ``neat-python`` are the optional extra ``baselines``.
 """
@@ -27,6 +36,9 @@ from dataclasses import dataclass
 
 from torchgrow.baselines.cmaes import POPSIZE as CMA_POPSIZE
 from torchgrow.baselines.cmaes import run_cmaes
+from torchgrow.baselines.cpg import layout as cpg_layout
+from torchgrow.baselines.cpg import run_cpg
+from torchgrow.baselines.cpg import unsupported as cpg_unsupported
 from torchgrow.baselines.fixed import twice_the_legs
 from torchgrow.baselines.fixed_es import run_fixed_es
 from torchgrow.baselines.grow import run_grow
@@ -45,6 +57,11 @@ class Method:
     run: Callable[..., BaselineResult]
     first_batch: Callable[[Task], int]
     needs: str | None = None  # the optional package it imports
+    cannot: Callable[[Task], str | None] | None = None  # why it cannot run a task, None if it can
+
+    def unsupported(self, task: Task) -> str | None:
+        """Why the method cannot run ``task``, or None when it can."""
+        return self.cannot(task) if self.cannot else None
 
     def __call__(self, task: Task, *, seed: int, budget: int) -> BaselineResult:
         """Run the method on ``task`` with ``seed`` for at most ``budget`` evaluations."""
@@ -92,12 +109,20 @@ METHODS: dict[str, Method] = {
             lambda task: NEAT_POP_SIZE,
             needs="neat",
         ),
+        Method(
+            "cpg",
+            "open-loop sinusoidal CPG per leg, CMA-ES (IPOP)",
+            run_cpg,
+            lambda task: cpg_layout(task.body).popsize,
+            needs="cma",
+            cannot=lambda task: cpg_unsupported(task.body),
+        ),
     )
 }
 """Every method of the comparison, in the order of its tables."""
 
 DEFAULT_METHODS = ("grow", "fixed_es", "fixed_es_2n", "cmaes", "neat")
-"""The methods a comparison runs unless told otherwise (``neat_sadm`` is a supplementary run)."""
+"""The methods a comparison runs unless told otherwise (``neat_sadm`` and ``cpg`` are supplementary runs)."""
 
 
 def neurons_of(method: str, task: Task) -> int | None:
@@ -122,6 +147,7 @@ __all__ = [
     "load_task",
     "neurons_of",
     "run_cmaes",
+    "run_cpg",
     "run_fixed_es",
     "run_grow",
     "run_neat",

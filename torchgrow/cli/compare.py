@@ -18,8 +18,9 @@ Settings are ``key=value`` words:
 
 * ``task=NAME`` (required): ``biped_walk``, ``quadruped_trot``, ``vision_3x3`` or ``mujoco_trot``;
 * ``methods=a,b`` (default: grow, fixed_es, fixed_es_2n, cmaes, neat; ``all``
-  adds the supplementary ``neat_sadm`` and ``cpg``, the latter on legged
-  bodies only); ``seeds=0,1,2`` or ``seeds=0-4`` (default 0-4);
+  adds the supplementary ``neat_sadm`` and ``cpg``, leaving out a method the
+  task does not support: ``cpg`` needs legs); ``seeds=0,1,2`` or ``seeds=0-4``
+  (default 0-4);
 * ``budget=N`` evaluations per run (default: what the modules the task's plan
   lists may use, ``Task.plan_budget``: 92100 for the biped walk, 184200 for
   the trot, 242800 for the vision task, 23040 for the MuJoCo trot);
@@ -160,6 +161,8 @@ def plan(words: list[str], *, quick: bool = False) -> Plan:
             raise CompareError(f"budget={budget_text!r}: expected a whole number of evaluations >= 1") from None
         if budget < 1:
             raise CompareError(f"budget={budget}: expected a whole number of evaluations >= 1")
+    if values.get("methods") == "all":
+        methods = [m for m in methods if not METHODS[m].unsupported(task)]
     for m in methods:
         unsupported = METHODS[m].unsupported(task)
         if unsupported:

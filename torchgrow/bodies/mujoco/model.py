@@ -66,10 +66,13 @@ class ModelSpec:
     hip_force: float = 5.0
     lift_kp: float = 20.0
     lift_force: float = 3.0
-    knee_stiffness: float = 0.1
-    friction: float = 1.5
+    knee_stiffness: float = 0.3
+    knee_rest: float = 0.3
+    knee_damping: float = 0.02
+    armature: float = 0.002
+    friction: float = 1.0
     belly_friction: float = 0.1
-    hip_z: float = 0.03
+    hip_z: float = 0.06
 
 
 def quadruped_spec(dof: int, hip_range: float) -> ModelSpec:
@@ -83,21 +86,25 @@ def biped_spec(dof: int, hip_range: float) -> ModelSpec:
     """The mudskipper (thesis 5.4): two front legs drag a torso whose rear rests on a skid."""
     x, y = 0.12, 0.12
     legs = (LegLayout("left", x, y), LegLayout("right", x, -y))
-    return ModelSpec(legs, (0.16, 0.07, 0.025), 0.8, hip_range=hip_range, dof=dof, skid=-0.15)
+    return ModelSpec(
+        legs, (0.16, 0.07, 0.025), 1.6, hip_range=hip_range, dof=dof, skid=-0.1, knee_stiffness=0.15, hip_z=0.09,
+        belly_friction=0.05,
+    )
 
 
 def _leg(leg: LegLayout, spec: ModelSpec) -> str:
-    knee = (  # the passive knee: folds so that the foot trails, locks straight (5.4)
-        f'<joint name="{leg.name}_knee" axis="0 1 0" range="0 1.4" stiffness="{spec.knee_stiffness}" '
-        'damping="0.01" solreflimit="0.005 1"/>'
+    knee = (  # the passive knee: bent back at rest, held on its stop by a preloaded spring; folds further up (5.4)
+        f'<joint name="{leg.name}_knee" axis="0 1 0" range="{spec.knee_rest:g} {spec.knee_rest + 1.2:g}" '
+        f'stiffness="{spec.knee_stiffness}" springref="0" damping="{spec.knee_damping}" armature="{spec.armature}"/>'
     )
     lift = ""
     if spec.dof == 2:  # the active lift (5.4, 7.3): the leg rolls outwards about the body's long axis
         lo, hi = sorted((0.0, _side(leg) * (spec.lift + 0.2)))
-        lift = f'<joint name="{leg.name}_lift" axis="1 0 0" range="{lo:g} {hi:g}" damping="0.02"/>'
+        lift = f'<joint name="{leg.name}_lift" axis="1 0 0" range="{lo:g} {hi:g}" damping="0.05" armature="{spec.armature}"/>'
     return f"""
     <body name="{leg.name}_thigh" pos="{leg.x} {leg.y} {spec.hip_z}">
-      <joint name="{leg.name}_hip" axis="0 1 0" range="{-spec.hip_range - 0.3} {spec.hip_range + 0.3}" damping="0.05"/>
+      <joint name="{leg.name}_hip" axis="0 1 0" range="{-spec.hip_range - 0.3} {spec.hip_range + 0.3}" damping="0.05"
+             armature="{spec.armature}"/>
       {lift}
       <geom name="{leg.name}_thigh" type="capsule" fromto="0 0 0 0 0 {-spec.thigh}" size="0.012" mass="0.08"
             contype="0" conaffinity="0"/>
@@ -121,14 +128,15 @@ def mjcf(spec: ModelSpec) -> str:
     hx, hy, hz = spec.torso
     height = spec.thigh + spec.shank + 0.018 + 0.005 - spec.hip_z
     skid = ""
-    if spec.skid is not None:
-        skid = (
-            f'<geom name="skid" type="sphere" pos="{spec.skid} 0 {-height + 0.03}" size="0.03" mass="0.05" '
-            f'contype="2" conaffinity="1" friction="{spec.belly_friction} 0.005 0.0001"/>'
+    if spec.skid is not None:  # two skids under the rear corners: the torso rests on them and cannot roll
+        skid = "".join(
+            f'<geom name="skid_{side}" type="sphere" pos="{spec.skid} {sy * hy} {-height + 0.03}" size="0.03" '
+            f'mass="0.025" contype="2" conaffinity="1" friction="{spec.belly_friction} 0.005 0.0001"/>'
+            for side, sy in (("left", 1), ("right", -1))
         )
     legs = "".join(_leg(leg, spec) for leg in spec.legs)
     # the start pose: every hip fully forward (the counter's position 0, 5.4), knees straight, feet down
-    per_leg = ([-spec.hip_range, 0.0, 0.0] if spec.dof == 2 else [-spec.hip_range, 0.0])
+    per_leg = [-spec.hip_range, 0.0, spec.knee_rest] if spec.dof == 2 else [-spec.hip_range, spec.knee_rest]
     root = [0.0, 0.0, height + hz, 1.0, 0.0, 0.0, 0.0]
     start = " ".join(f"{v:g}" for v in root + per_leg * len(spec.legs))
     ctrl = " ".join(f"{v:g}" for v in [-spec.hip_range] * len(spec.legs) + [0.0] * (len(spec.legs) * (spec.dof - 1)))
@@ -145,6 +153,7 @@ def mjcf(spec: ModelSpec) -> str:
             for leg in spec.legs
         ]
     return f"""<mujoco model="torchgrow_legged">
+  <compiler angle="radian" autolimits="true"/>
   <option timestep="{TIMESTEP}" integrator="implicitfast"/>
   <visual><global offwidth="640" offheight="480"/></visual>
   <asset>
@@ -154,7 +163,7 @@ def mjcf(spec: ModelSpec) -> str:
   <worldbody>
     <light pos="0 0 3" dir="0 0 -1" directional="true"/>
     <geom name="floor" type="plane" size="0 0 0.05" material="grid" contype="1" conaffinity="2"
-          friction="1 0.01 0.001"/>
+          friction="0.01 0.001 0.0001"/>
     <body name="torso" pos="0 0 {height + hz}">
       <freejoint name="root"/>
       <geom name="torso" type="box" size="{hx} {hy} {hz}" mass="{spec.torso_mass}" rgba=".3 .5 .8 1"
