@@ -11,6 +11,7 @@ defaults:
 seed: 0          # seeds the one torch.Generator every random draw comes from
 device: cpu      # cpu or cuda: the same code runs on both
 quiet: false     # true: no per-module lines on the console
+film: true       # physics bodies: a filmstrip PNG and GIF of the best candidate after each module
 resume: null     # a run dir: continue that killed run from its newest checkpoint
 
 checkpoint:

@@ -232,6 +232,7 @@ def bench_physics(size: int, candidates: int, repeats: int, *, steps: int = 500,
         "physics_ms_per_generation": gen_s * 1e3,
         "raw_physics_ms": raw_s * 1e3,
         "physics_overhead": (gen_s - raw_s) / raw_s,
+        "physics_overhead_best": (min(gen) - min(raw)) / min(raw),
         "physics_agrees": f"{int(same[~flipped].sum())}/{int((~flipped).sum())}",
         "flipped": int(flipped.sum()),
     }
@@ -284,6 +285,9 @@ def run(
             "physics_ms_per_generation": per_size(prs, "physics_ms_per_generation", 1),
             "raw_physics_ms": per_size(prs, "raw_physics_ms", 1),
             "physics_overhead_pct": per_size([{**r, "pct": 100 * r["physics_overhead"]} for r in prs], "pct", 2),
+            "physics_overhead_best_pct": per_size(
+                [{**r, "pct": 100 * r["physics_overhead_best"]} for r in prs], "pct", 2
+            ),
             "physics_agrees": per_size(prs, "physics_agrees", None),
             "physics_flipped": per_size(prs, "flipped", None),
             "target_overhead_pct": 100 * TARGET_OVERHEAD,
@@ -311,13 +315,14 @@ def table(result: dict) -> str:
             "",
             f"physics: {result['physics_body']} dof {result['physics_dof']}, {result['physics_substeps']} substeps, "
             f"{result['physics_threads']} threads, mujoco {result['mujoco']}",
-            f"{'neurons':>8} {'generation ms':>14} {'physics ms':>11} {'overhead':>9} {'agree':>9}",
+            f"{'neurons':>8} {'generation ms':>14} {'physics ms':>11} {'overhead':>9} {'best-of':>8} {'agree':>9}",
         ]
         for s in sizes:
             lines.append(
                 f"{s:>8} {result['physics_ms_per_generation'][s]:>14.1f} {result['raw_physics_ms'][s]:>11.1f} "
-                f"{result['physics_overhead_pct'][s]:>8.1f}% {result['physics_agrees'][s]:>9}"
+                f"{result['physics_overhead_pct'][s]:>8.1f}% {result['physics_overhead_best_pct'][s]:>7.1f}% "
+                f"{result['physics_agrees'][s]:>9}"
             )
         verdict = "holds" if result["target_holds"] else "does NOT hold"
-        lines.append(f"target overhead <= {result['target_overhead_pct']:g}%: {verdict}")
+        lines.append(f"target overhead (medians) <= {result['target_overhead_pct']:g}%: {verdict}")
     return "\n".join(lines)

@@ -78,6 +78,7 @@ class Settings:
     quiet: bool
     checkpoint: CheckpointPlan = CheckpointPlan()
     stages: tuple[Stage, ...] = ()
+    film: bool = True
 
     def for_stage(self, index: int) -> Settings:
         """The settings with stage ``index``'s body, placement, module plan, init ranges and ES."""
@@ -274,6 +275,7 @@ def validate(cfg: DictConfig | dict) -> Settings:
         "seed",
         "device",
         "quiet",
+        "film",
         "hydra",
         "checkpoint",
         "resume",
@@ -302,6 +304,9 @@ def validate(cfg: DictConfig | dict) -> Settings:
     quiet = cfg.get("quiet", False)
     if not isinstance(quiet, bool):
         raise ConfigError(f"quiet={quiet!r}: expected true or false")
+    film = cfg.get("film", True)
+    if not isinstance(film, bool):
+        raise ConfigError(f"film={film!r}: expected true or false (filmstrips of a physics body's best candidate)")
     ck = _container(cfg, "checkpoint") if cfg.get("checkpoint") is not None else {}
     _unknown("checkpoint", ck, {"every", "keep"})
     checkpoint = CheckpointPlan(
@@ -329,4 +334,5 @@ def validate(cfg: DictConfig | dict) -> Settings:
         quiet,
         checkpoint,
         stages,  # type: ignore[arg-type]
+        film=film,
     )

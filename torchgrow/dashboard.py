@@ -25,6 +25,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import torch
 from matplotlib.figure import Figure
 from torch.utils.tensorboard import SummaryWriter
@@ -127,11 +128,14 @@ class Dashboard:
         self.writer.add_scalar("fitness/mean", float(fitness.mean()), step)
         self.writer.add_scalar("perf/evals_per_s", evals_per_s, step)
 
-    def module(self, record: ModuleRecord, network: ModularNetwork, figure: Figure | None = None) -> None:
+    def module(
+        self, record: ModuleRecord, network: ModularNetwork, figure: Figure | None = None, *, film: Path | None = None
+    ) -> None:
         """Log a finished module against its number: scalars, the leg trace ``figure``, fitness and graph (6.2).
 
         ``figure`` (the caller's leg trace of the best network) is logged as
-        ``legs/best`` and closed; the fitness-per-module and graph images are drawn here.
+        ``legs/best`` and closed; ``film`` (a physics body's filmstrip PNG) as
+        ``film/best`` beside it; the fitness-per-module and graph images are drawn here.
         """
         step = record.index
         self.records.append(record)
@@ -150,6 +154,11 @@ class Dashboard:
             self.writer.add_scalar(tag, value, step)
         if figure is not None:
             self.writer.add_figure("legs/best", figure, step)
+        if film is not None:
+            from PIL import Image
+
+            with Image.open(film) as img:
+                self.writer.add_image("film/best", np.asarray(img.convert("RGB")), step, dataformats="HWC")
         fitness = fitness_per_module_figure(
             [r.size for r in self.records],
             [r.best_fitness for r in self.records],

@@ -28,12 +28,41 @@ from torchgrow.figures import body_legs_figure, fitness_per_module_figure, save_
 from torchgrow.growth import GrowthResult, GrowthState, ModuleRecord, grow_network
 from torchgrow.io import network_to_json
 from torchgrow.network import ModularNetwork
+from torchgrow.neurons import FIRING_LEVEL
 from torchgrow.progress import Progress, of_max
 
 
 def _legs(settings: Settings, network: ModularNetwork, title: str):
     sim = simulate_network(network, settings.body, device=settings.device)
     return sim, body_legs_figure(settings.body, sim.positions[:, 0], title=title)
+
+
+class Film:
+    """Filmstrips of a physics body's best candidate after each module and at the end (run dir, TensorBoard).
+
+    ``film/module_<k>.png`` and ``.gif`` after module k, ``film.png`` and
+    ``film.gif`` for the final network; a body without a scene, or a machine
+    without OpenGL, gets its one-line reason printed once and no files.
+    """
+
+    def __init__(self, run_dir: Path, *, enabled: bool, out: TextIO, quiet: bool) -> None:
+        self.run_dir, self.enabled, self.out, self.quiet = run_dir, enabled, out, quiet
+        self.reason: str | None = None
+
+    def shoot(self, body: Any, network: ModularNetwork, sim: Any, name: str, title: str) -> Path | None:
+        """Render the simulated network's episode as ``<name>.png``/``.gif``; the PNG's path, or None."""
+        if not self.enabled or not body.stepwise or self.reason is not None:
+            return None
+        fire = sim.outputs[:, 0][:, list(network.outputs)] > FIRING_LEVEL
+        png = self.run_dir / f"{name}.png"
+        png.parent.mkdir(parents=True, exist_ok=True)
+        reason = body.film(fire, png, png.with_suffix(".gif"), title=title)
+        if reason is not None:
+            self.reason = reason
+            if not self.quiet:
+                print(f"no filmstrip: {reason}", file=self.out, flush=True)
+            return None
+        return png
 
 
 def _plan(sizes: list[int]) -> str:
@@ -89,10 +118,14 @@ def grow(cfg: DictConfig | dict, run_dir: str | Path | None = None, *, stream: T
 
     shown_stage = [checkpoint.state.stage if checkpoint else -1]
 
+    film = Film(run_dir, enabled=settings.film, out=out, quiet=settings.quiet)
+
     def on_module(record: ModuleRecord, network: ModularNetwork) -> None:
         stage = _stage(settings, record.stage)
-        _, fig = _legs(stage, network, f"{len(network.growth_modules)} modules, {_plan(network.module_sizes)}")
-        dash.module(record, network, fig)
+        title = f"{len(network.growth_modules)} modules, {_plan(network.module_sizes)}"
+        sim, fig = _legs(stage, network, title)
+        strip = film.shoot(stage.body, network, sim, f"film/module_{record.index:02d}", f"after module {record.index}")
+        dash.module(record, network, fig, film=strip)
         progress.module_end(record)
 
     def on_module_start(index: int, size: int, generations: int, stage: int) -> None:
@@ -132,7 +165,7 @@ def grow(cfg: DictConfig | dict, run_dir: str | Path | None = None, *, stream: T
             f"{err}; the run's checkpoints are kept in {saver.dir}: fix the cause and continue it with resume={run_dir}"
         ) from err
     progress.close()
-    summary = _finish(settings, result, run_dir, out)
+    summary = _finish(settings, result, run_dir, out, film)
     metrics = {
         "final/best_fitness": summary["best_fitness"],
         "final/neurons": summary["neurons"],
@@ -151,15 +184,13 @@ def _stage(settings: Settings, index: int) -> Settings:
     return settings.for_stage(index) if settings.stages else settings
 
 
-def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO) -> dict[str, Any]:
+def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO, film: Film) -> dict[str, Any]:
     settings = _stage(settings, result.stage)  # the top-level fields describe the last stage
     network, body = result.network, settings.body
-    sim, fig = _legs(
-        settings,
-        network,
-        f"{len(network.growth_modules)} modules, {_plan(network.module_sizes)}, distance {result.best_fitness:g}",
-    )
+    title = f"{len(network.growth_modules)} modules, {_plan(network.module_sizes)}, distance {result.best_fitness:g}"
+    sim, fig = _legs(settings, network, title)
     save_figure(fig, run_dir / "legs.png")
+    film.shoot(body, network, sim, "film", title)
     save_figure(
         fitness_per_module_figure(
             [m.size for m in result.modules], [m.best_fitness for m in result.modules], max_fitness=result.max_fitness

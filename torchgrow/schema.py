@@ -10,7 +10,7 @@ The schemas live in the ConfigStore group ``schema/`` (``schema/body/legged``,
 so they do not show up as options of the groups they check; each YAML option
 names its schema in its defaults list (``- /schema/body/biped@_here_``), and
 ``torchgrow_schema`` types the top level (``growth``, ``checkpoint``, ``seed``,
-``device``, ``quiet``, ``resume``).
+``device``, ``quiet``, ``film``, ``resume``).
 """
 
 from __future__ import annotations
@@ -146,6 +146,7 @@ class TorchgrowSchema:
     seed: int = 0
     device: str = "cpu"
     quiet: bool = False
+    film: bool = True
     resume: Optional[str] = None  # noqa: UP045
     stages: Optional[List[Any]] = None  # noqa: UP006, UP045 -- a deconstraint curriculum (see config.py)
 

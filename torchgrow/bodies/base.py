@@ -122,6 +122,14 @@ class Body(ABC):
         """The keyword arguments that rebuild this body (``make_body(name, **settings)``)."""
         return {"steps": self.steps}
 
+    def film(self, fire: torch.Tensor, png: Any, gif: Any = None, *, title: str = "") -> str | None:
+        """Render one candidate's commands ``fire`` (T, n_actuators) as a filmstrip PNG (and GIF).
+
+        Returns None when written, else a one-line reason why not (a body with
+        no scene to render, or no OpenGL context); never raises for either.
+        """
+        return f"body {self.name!r} has no physics scene to render"
+
     def report(self, positions: torch.Tensor, extras: dict[str, torch.Tensor]) -> dict[str, Any]:
         """Measurements of one candidate's episode for its summary (``positions`` (T, J)); none by default."""
         return {}

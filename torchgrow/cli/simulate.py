@@ -3,7 +3,10 @@
 The thesis' "Simulate Network": load a saved network, run it on the body it was
 grown for (the body recorded in the file, changed by ``KEY=VALUE`` overrides
 such as ``body.actuator=50`` or ``steps=1000``), print the fitness and write
-the figures of the simulation: the leg trace for a legged body.
+the figures of the simulation: the leg trace for a legged body, and for a
+physics body its gait measurements and a filmstrip PNG and GIF
+(``<name>_film.png``, ``.gif``; ``--no-film`` skips them, and a machine
+without OpenGL prints the one-line reason instead).
 
 The leg trace is written to ``--out`` or, by default, beside the network file
 as ``<name>_legs.png``; an existing file is never overwritten (the default
@@ -28,6 +31,8 @@ from torchgrow.bodies import BODIES, Body, make_body
 from torchgrow.engine import Simulation, simulate_network
 from torchgrow.figures import body_legs_figure, save_figure
 from torchgrow.io import NetworkFileError, load_network
+from torchgrow.neurons import FIRING_LEVEL
+from torchgrow.progress import of_max
 
 
 class UsageError(ValueError):
@@ -129,6 +134,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("overrides", nargs="*", help="body overrides, e.g. body.actuator=50 steps=1000")
     p.add_argument("--out", type=Path, default=None, help="leg-trace PNG (default: beside the network file)")
     p.add_argument("--device", default="cpu", help="cpu or cuda (default cpu)")
+    p.add_argument("--no-film", action="store_true", help="physics bodies: no filmstrip PNG and GIF")
     return p
 
 
@@ -157,11 +163,21 @@ def run(argv: list[str] | None = None, *, stream: TextIO | None = None) -> int:
     print(f"network: {args.network_file} ({plan}, {network.n_neurons} neurons, {network.neuron})", file=out)
     print(f"body: {body.name} {body.describe()}", file=out)
     note = f" (the file records {recorded:g})" if isinstance(recorded, (int, float)) else ""
-    print(f"fitness: {fitness:g} / {body.max_fitness:g}{note}", file=out)
+    print(f"fitness: {of_max(fitness, body.max_fitness)}{note}", file=out)
     if not args.overrides and isinstance(recorded, (int, float)) and recorded != fitness:
         print("warning: the fitness differs from the one the file records for this body", file=sys.stderr)
+    gait = body.report(sim.positions[:, 0], {k: v[:1] for k, v in sim.extras.items()})
+    if gait:
+        print(f"gait: {gait}", file=out)
     for name, fig in figures.items():
         print(f"{name}: {save_figure(fig, targets[name])}", file=out)
+    if body.stepwise and not args.no_film:  # a physics body: its filmstrip and GIF, rendered again
+        png = targets["legs"].with_name(targets["legs"].name.replace("_legs", "_film")) if "legs" in targets else None
+        png = free_path(png or args.network_file.with_name(f"{args.network_file.stem}_film.png"))
+        fire = sim.outputs[:, 0][:, list(network.outputs)] > FIRING_LEVEL
+        reason = body.film(fire, png, png.with_suffix(".gif"), title=title)
+        said = f"film: {png} and {png.with_suffix('.gif').name}" if reason is None else f"no filmstrip: {reason}"
+        print(said, file=out)
     return 0
 
 

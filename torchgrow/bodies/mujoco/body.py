@@ -225,6 +225,12 @@ class PhysicsLegged(Body):
             "strides": all(len(k) >= MIN_STROKES for k in strokes),
         }
 
+    def film(self, fire: torch.Tensor, png: Any, gif: Any = None, *, title: str = "") -> str | None:
+        """The filmstrip PNG (and GIF) of one candidate's episode, from a side camera that follows the torso."""
+        from torchgrow.bodies.mujoco.render import save_filmstrip
+
+        return save_filmstrip(self, fire, png, gif, title=title, gif_every=max(1, self.steps // 25))
+
     def describe(self) -> dict:
         """Body description: legs, actuator, DOF, timing, sensors."""
         return {

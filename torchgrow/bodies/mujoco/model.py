@@ -4,25 +4,33 @@ Two bodies, one leg design.  A leg hangs from the torso on a hip hinge about the
 lateral (y) axis: a positive angle swings the foot back.  Below the thigh a knee
 hinge, also about y, carries the shank and a ball foot.
 
-* ``dof: 1`` -- the thesis' leg of Fig. 5-8: one active DOF (the hip) and one
-  passive knee that "can only bend forward and locks when bent backwards" (5.4).
-  Its range lets the shank fold only so that the foot trails behind the knee: on
-  the forward swing the ground's drag folds it (the foot slides along with little
-  push), on the back swing the ground's push on the foot locks it straight against
-  its stop, so the leg propels the body.  A weak spring straightens it again.
-* ``dof: 2`` -- the thesis' second active DOF (5.4, 7.3: "it has to lift the
+* The passive knee of Fig. 5-8 (5.4: the knee "can only bend forward and locks
+  when bent backwards").  At rest the shank is bent back by ``knee_rest`` and
+  held on that stop by a preloaded spring.  On the power stroke the ground's
+  push on the foot presses the shank onto its stop, so the leg is rigid and
+  propels the body; on the forward swing the ground's drag folds the shank
+  further back and up, so the foot slides along lightly.  The fold is first
+  order in the angle because the shank is already bent: a straight hanging
+  shank hardly rises when it folds, and its leg drags as hard as it pushes.
+* ``dof: 2`` adds the thesis' second active DOF (5.4, 7.3: "it has to lift the
   second degree of freedom until the forward position is reached and then place
-  it on the ground"): the knee is a position servo that folds the shank back and
-  up (lift) or holds it straight (foot down); there is no passive give.
+  it on the ground"): a lift hinge at the hip about the body's long axis, a
+  position servo that rolls the leg outwards and off the ground, or holds it
+  down.  The passive knee stays.
 
 ``mujoco_quadruped`` is a box torso on four such legs (FL, FR, RL, RR).
 ``mujoco_biped`` is the thesis' mudskipper (5.4: "the robot can drag itself
-about using two front legs"): a long torso whose rear end rests on the ground on
-a low-friction skid, and two front legs.
+about using two front legs"): a torso whose rear rests on two low-friction
+skids (two, so that it cannot roll onto the swinging leg) and two front legs.
 
-Only the feet, the shanks and the skid collide, and only with the floor.  The
-geometry and masses are torchgrow's own (no model was adapted), dimensioned so
-that a 500-step episode of 0.01 s steps runs in a few milliseconds per candidate.
+Only the feet, the shanks, the torso and the skids collide, and only with the
+floor, whose own friction is tiny: MuJoCo takes the larger of two geoms'
+coefficients, so the feet grip (1.0) and the belly and skids slide (0.05-0.1).
+Joints carry armature (reflected rotor inertia): without it the light legs on
+stiff servos chatter, and a body holding still crept forward by vibration.
+Angles are radians.  The geometry and masses are torchgrow's own (no model was
+adapted), dimensioned so that a 500-step episode of 0.01 s steps costs a few
+milliseconds of MuJoCo per candidate.
 """
 
 from __future__ import annotations
@@ -100,7 +108,10 @@ def _leg(leg: LegLayout, spec: ModelSpec) -> str:
     lift = ""
     if spec.dof == 2:  # the active lift (5.4, 7.3): the leg rolls outwards about the body's long axis
         lo, hi = sorted((0.0, _side(leg) * (spec.lift + 0.2)))
-        lift = f'<joint name="{leg.name}_lift" axis="1 0 0" range="{lo:g} {hi:g}" damping="0.05" armature="{spec.armature}"/>'
+        lift = (
+            f'<joint name="{leg.name}_lift" axis="1 0 0" range="{lo:g} {hi:g}" damping="0.05" '
+            f'armature="{spec.armature}"/>'
+        )
     return f"""
     <body name="{leg.name}_thigh" pos="{leg.x} {leg.y} {spec.hip_z}">
       <joint name="{leg.name}_hip" axis="0 1 0" range="{-spec.hip_range - 0.3} {spec.hip_range + 0.3}" damping="0.05"
