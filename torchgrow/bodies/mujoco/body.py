@@ -87,14 +87,22 @@ FLIP_COS = math.cos(math.radians(60.0))
 """A torso whose up axis has a vertical component below this (tilted past 60 degrees) has flipped."""
 
 
+NEEDS = "the physics bodies need MuJoCo >= 4.0: pip install 'torchgrow[mujoco]'"
+
+
 def _batch_module() -> Any:
-    try:
-        from mujoco import batch
-    except ImportError as err:  # pragma: no cover - mujoco is a declared extra
-        raise ImportError(
-            "the physics bodies need MuJoCo: pip install 'torchgrow[mujoco]' (mujoco>=4.0)"
-        ) from err
+    from mujoco import batch
+
     return batch
+
+
+def mujoco_available() -> bool:
+    """Whether MuJoCo (the ``mujoco`` extra, with ``mujoco.batch``) can be imported."""
+    try:
+        _batch_module()
+    except ImportError:
+        return False
+    return True
 
 
 class PhysicsLegged(Body):
@@ -117,6 +125,8 @@ class PhysicsLegged(Body):
         threads: int = 0,
         lift_pulse: int = 1,
     ) -> None:
+        if not mujoco_available():
+            raise ValueError(f"body {self.name!r}: {NEEDS}")
         if isinstance(positions, bool) or not isinstance(positions, int) or positions < 2:
             raise ValueError(f"positions={positions!r}: expected an integer >= 2 (the thesis' actuators: 50, 180)")
         if not 0.05 <= hip_range <= 1.2:

@@ -36,8 +36,7 @@ milliseconds of MuJoCo per candidate.
 from __future__ import annotations
 
 from dataclasses import dataclass
-
-import mujoco
+from typing import Any
 
 TIMESTEP = 0.005
 """Physics step in seconds; ``substeps`` of them make one network step."""
@@ -193,6 +192,8 @@ def mjcf(spec: ModelSpec) -> str:
 """
 
 
-def build(spec: ModelSpec) -> mujoco.MjModel:
-    """Compile ``spec`` into a MuJoCo model."""
+def build(spec: ModelSpec) -> Any:
+    """Compile ``spec`` into a ``mujoco.MjModel`` (MuJoCo is imported here: it is the optional extra)."""
+    import mujoco
+
     return mujoco.MjModel.from_xml_string(mjcf(spec))
