@@ -1,7 +1,7 @@
 # @package _global_
 # Physics (beyond the thesis): the thesis' mudskipper of 5.4 under MuJoCo, two front legs
 # (active hip on the 50-position pulse actuator, passive knee) dragging a torso on rear
-# skids, grown as the thesis' biped walk was (6.2: SADM, free placement), modules 2:2:2:2,
+# skids, grown as the thesis' biped walk was (6.2: SADM, free placement), modules 2:2:2,
 # closed loop on the two hip angles. Fitness: metres forward in 5 s. Measured in
 # docs/physics.md.
 defaults:
@@ -11,5 +11,5 @@ defaults:
   - override /es: physics
 
 body: {steps: 500, sensors: [hip]}
-growth: {module_sizes: [2, 2, 2, 2], max_modules: 4, default_size: 2, generations: 50, patience: 2,
-         module_patience: 15, full_sensors: true, hear_sensors: true}
+growth: {module_sizes: [2, 2, 2], max_modules: 3, default_size: 2, generations: 40, patience: 2,
+         module_patience: 10, full_sensors: true, hear_sensors: true}

@@ -1,8 +1,8 @@
 # @package _global_
 # Physics (beyond the thesis): the MuJoCo quadruped on 1-DOF hips (active hip, passive
 # knee), each hip on the thesis' 50-position pulse actuator. Grown as the thesis' trot
-# was (6.3: SADM, free placement), modules 4:2:2:2:2 (the first drives the 4 hips) until
-# 2 modules in a row bring no gain. Closed loop: the network hears the 4 hip angles
+# was (6.3: SADM, free placement), modules 4:2:2:2 (the first drives the 4 hips), 40
+# generations each at most, until 2 modules in a row bring no gain. Closed loop: the network hears the 4 hip angles
 # (the first module through fixed connections, later ones where the ES wires them).
 # Open loop, the same search stalled at a single lunge (0.2 m, seed 0); with the hip
 # angles one module of 4 found a wave gait of full strides (0.58 m in 60 generations).
@@ -14,5 +14,5 @@ defaults:
   - override /es: physics
 
 body: {dof: 1, steps: 500, sensors: [hip]}
-growth: {module_sizes: [4, 2, 2, 2, 2], max_modules: 5, default_size: 2, generations: 50, patience: 2,
-         module_patience: 15, full_sensors: true, hear_sensors: true}
+growth: {module_sizes: [4, 2, 2, 2], max_modules: 4, default_size: 2, generations: 40, patience: 2,
+         module_patience: 10, full_sensors: true, hear_sensors: true}

@@ -17,9 +17,9 @@ growth: {full_sensors: true, hear_sensors: true}
 stages:
   - name: hips_1dof
     body: {dof: 1, sensors: [hip]}
-    growth: {module_sizes: [4, 2, 2], max_modules: 3, default_size: 2, generations: 50, patience: 2,
-             module_patience: 15, full_sensors: true, hear_sensors: true}
+    growth: {module_sizes: [4, 2], max_modules: 2, default_size: 2, generations: 40, patience: 2,
+             module_patience: 10, full_sensors: true, hear_sensors: true}
   - name: lift_2dof
     body: {dof: 2, sensors: [hip]}
-    growth: {module_sizes: [4, 2, 2], max_modules: 3, default_size: 2, generations: 50, patience: 2,
-             module_patience: 15, hear_sensors: true, listen_first: true}
+    growth: {module_sizes: [4, 2], max_modules: 2, default_size: 2, generations: 40, patience: 2,
+             module_patience: 10, hear_sensors: true, listen_first: true}

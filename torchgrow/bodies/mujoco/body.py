@@ -126,7 +126,7 @@ class PhysicsLegged(Body):
         lift_pulse: int = 1,
     ) -> None:
         if not mujoco_available():
-            raise ValueError(f"body {self.name!r}: {NEEDS}")
+            raise ValueError(NEEDS)
         if isinstance(positions, bool) or not isinstance(positions, int) or positions < 2:
             raise ValueError(f"positions={positions!r}: expected an integer >= 2 (the thesis' actuators: 50, 180)")
         if not 0.05 <= hip_range <= 1.2:

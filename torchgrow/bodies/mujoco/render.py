@@ -20,6 +20,7 @@ cached, whether a context can be made; without one the ``save_*`` and
 
 from __future__ import annotations
 
+import logging
 import math
 import os
 import platform
@@ -34,6 +35,8 @@ import numpy as np
 import torch
 
 from torchgrow.bodies.base import Rollout
+
+logging.getLogger("OpenGL").setLevel(logging.WARNING)  # PyOpenGL's INFO lines would reach a Hydra run's console
 
 CAMERA_DISTANCE = 0.9
 """The tracking camera's distance from the torso (m)."""
