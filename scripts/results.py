@@ -21,6 +21,7 @@ from pathlib import Path
 from torchgrow.cli.run_notes import es_line, placement_line
 from torchgrow.figures import save_figure
 from torchgrow.growth import at_maximum
+from torchgrow.physics_report import physics_block, replace_block
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -261,6 +262,22 @@ def bench_section(data: dict) -> list[str]:
             f"| {size} | {ms:.1f} | {data['python_ms_per_generation'][size]:.0f} | "
             f"{data['ratio_vs_python'][size]:.0f} | {data['python_agrees'][size]} |"
         )
+    if "ratio_vs_neat" in data:
+        lines += ["", "| neurons | neat-python RecurrentNetwork ms / generation | ratio |", "|---|---|---|"]
+        lines += [
+            f"| {size} | {data['neat_ms_per_generation'][size]:.0f} | {ratio:.0f} |"
+            for size, ratio in data["ratio_vs_neat"].items()
+        ]
+    if "physics_ms_per_generation" in data:
+        lines += [
+            "",
+            "| neurons | mujoco_quadruped generation ms | raw mujoco.batch ms | network + adapter overhead |",
+            "|---|---|---|---|",
+        ]
+        lines += [
+            f"| {size} | {ms:.0f} | {data['raw_physics_ms'][size]:.0f} | {data['physics_overhead_pct'][size]:.1f}% |"
+            for size, ms in data["physics_ms_per_generation"].items()
+        ]
     return [*lines, ""]
 
 
@@ -339,7 +356,10 @@ def main() -> None:
     bench = args.runs / "bench.json"
     if bench.exists():
         lines += bench_section(json.loads(bench.read_text()))
+    kept = physics_block(args.doc.read_text()) if args.doc.exists() else None
     args.doc.write_text("\n".join(lines) + "\n")
+    if kept is not None:  # the physics tables (scripts/physics_tables.py) are generated from other runs: keep them
+        replace_block(args.doc, kept)
     print(f"wrote {args.doc} ({len(exps)} experiments)")
 
 

@@ -79,6 +79,13 @@ def run_table(experiment: str, runs: list[dict]) -> list[str]:
     return [*lines, ""]
 
 
+def physics_block(text: str) -> list[str] | None:
+    """The lines of a page's generated physics block (without its markers), or None if it has none."""
+    if BEGIN not in text or END not in text:
+        return None
+    return text.split(BEGIN, 1)[1].split(END, 1)[0].strip("\n").split("\n")
+
+
 def replace_block(page: Path, block: list[str]) -> None:
     """Rewrite the generated block of ``page`` (between ``BEGIN`` and ``END``), or append one."""
     text = page.read_text() if page.exists() else ""

@@ -1,0 +1,47 @@
+"""The generated physics tables: every run listed, medians, stages, and the page block kept in place."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from torchgrow.physics_report import BEGIN, END, load_runs, physics_block, replace_block, run_table
+
+
+def _summary(seed: int, best: float, stages: list[float] | None = None, strides: bool = True) -> dict:
+    return {
+        "seed": seed,
+        "best_fitness": best,
+        "module_fitness": [best / 2, best],
+        "neurons": 6,
+        "generations": 80,
+        "evaluations": 11200,
+        "wall_s": 120.0 + seed,
+        "stages": [{"name": f"s{k}", "best_fitness": b} for k, b in enumerate(stages or [best])],
+        "gait": {"speed_m_s": best / 5, "flipped": seed == 1, "strokes": {"FL": 4, "FR": 3},
+                 "mean_stroke": 40.0, "strides": strides},
+    }
+
+
+def test_every_run_is_a_row_with_the_median_and_stage_gain(tmp_path: Path) -> None:
+    for seed, best in ((0, 0.5), (1, 0.9), (2, 0.7)):
+        run = tmp_path / f"mujoco_trot_2dof_s{seed}"
+        run.mkdir()
+        (run / "summary.json").write_text(json.dumps(_summary(seed, best, [best / 2, best], strides=seed != 2)))
+    runs = load_runs(tmp_path, "mujoco_trot_2dof")
+    assert [r["seed"] for r in runs] == [0, 1, 2]
+    text = "\n".join(run_table("mujoco_trot_2dof", runs))
+    assert text.count("\n| ") == 4  # header + 3 runs (the rule line starts with |---)
+    assert "Median 0.700 m (0.500-0.900)" in text and "2 of 3 best gaits stride, 1 flipped" in text
+    assert "median +100%" in text and "0.250 -> 0.500" in text
+
+
+def test_the_block_is_replaced_in_place_and_can_be_read_back(tmp_path: Path) -> None:
+    page = tmp_path / "page.md"
+    page.write_text("# Title\n\nintro\n")
+    replace_block(page, ["one"])
+    replace_block(page, ["two", "lines"])
+    text = page.read_text()
+    assert text.count(BEGIN) == 1 and text.count(END) == 1 and "one" not in text
+    assert text.startswith("# Title\n\nintro\n") and physics_block(text) == ["two", "lines"]
+    assert physics_block("no block") is None
