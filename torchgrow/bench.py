@@ -84,13 +84,19 @@ def python_fitness(spec: GenomeSpec, pop: Population, index: int, body: Biped) -
             new_y[i] = 1.0 if u > t_[i] else 0.0
             v[i] = u - p_[i] * new_y[i]
         y = new_y
-        fire = [y[o] > 0.5 for o in outs]
-        for leg in (0, 1):
-            other = 1 - leg
-            if fire[leg] and not fire[other] and lo <= pos[leg] <= hi - 1 and pos[other] > 0:
-                fitness += 1.0
-        pos = [min(top, p + 1) if f else max(0, p - 1) for p, f in zip(pos, fire, strict=False)]
+        gain, pos = walk_step([y[o] > 0.5 for o in outs], pos, lo, hi, top)
+        fitness += gain
     return fitness
+
+
+def walk_step(fire: list[bool], pos: list[int], lo: int, hi: int, top: int) -> tuple[float, list[int]]:
+    """One step of the biped's walking rule (5.4) in plain Python: the distance gained and the new positions."""
+    gain = 0.0
+    for leg in (0, 1):
+        other = 1 - leg
+        if fire[leg] and not fire[other] and lo <= pos[leg] <= hi - 1 and pos[other] > 0:
+            gain += 1.0
+    return gain, [min(top, p + 1) if f else max(0, p - 1) for p, f in zip(pos, fire, strict=False)]
 
 
 def neat_network(cand: Candidates, index: int = 0) -> Any:
@@ -121,12 +127,8 @@ def neat_fitness(spec: GenomeSpec, pop: Population, index: int, body: Biped) -> 
     pos = [0, 0]
     fitness = 0.0
     for _ in range(body.steps):
-        fire = [o > FIRING_LEVEL for o in net.activate([])]
-        for leg in (0, 1):
-            other = 1 - leg
-            if fire[leg] and not fire[other] and lo <= pos[leg] <= hi - 1 and pos[other] > 0:
-                fitness += 1.0
-        pos = [min(top, p + 1) if f else max(0, p - 1) for p, f in zip(pos, fire, strict=False)]
+        gain, pos = walk_step([o > FIRING_LEVEL for o in net.activate([])], pos, lo, hi, top)
+        fitness += gain
     return fitness
 
 
