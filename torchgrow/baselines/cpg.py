@@ -119,8 +119,8 @@ def layout(body: Body) -> Layout:
         legs=legs,
         positions=int(body.full_range() or 0),
         lifts=body.n_actuators == 2 * legs,
-        lift_pulse=int(getattr(body, "lift_pulse", 1)),
-        seconds_per_step=float(getattr(body, "seconds_per_step", STEP_SECONDS)),
+        lift_pulse=int(body.lift_pulse),
+        seconds_per_step=float(body.seconds_per_step or STEP_SECONDS),
         steps=body.steps,
     )
 

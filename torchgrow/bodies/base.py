@@ -88,6 +88,10 @@ class Body(ABC):
     parts: tuple[str, ...] = ()
     stepwise: bool = False
     legs: tuple[str, ...] = ()
+    lift_pulse: int = 1
+    """Bodies whose legs have a lift joint: the output level that lifts a foot (1 fired, 0 silent, 7.3)."""
+    seconds_per_step: float | None = None
+    """Simulated seconds per step for a body with a clock (physics), None for the step-counting bodies."""
 
     def sensor_inputs(self, batch: int, *, device: torch.device, dtype: torch.dtype) -> torch.Tensor | None:
         """Sensor values (T, P, n_sensors) over the evaluation, or None without sensors."""
