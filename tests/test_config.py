@@ -54,7 +54,13 @@ def test_every_config_option_composes_and_validates():
             for option in options:
                 cfg = compose(config_name="config", overrides=[f"{group}={option}"])
                 settings = validate(cfg)
-                assert getattr(settings, group).name if group != "es" else settings.es.mu == 100
+                if group == "es":  # each ES option's population, as its file gives it
+                    import yaml
+
+                    data = yaml.safe_load((conf / "es" / f"{option}.yaml").read_text())
+                    assert (settings.es.mu, settings.es.lam) == (data["mu"], data["lam"]), option
+                else:
+                    assert getattr(settings, group).name == option
         settings = validate(compose(config_name="config", overrides=["body.actuator=50", "neuron=mmm"]))
         assert settings.body.max_fitness == 489 and settings.neuron.name == "mmm"
 
