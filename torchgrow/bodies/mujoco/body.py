@@ -236,7 +236,7 @@ class PhysicsLegged(Body):
         }
 
     def film(self, fire: torch.Tensor, png: Any, gif: Any = None, *, title: str = "") -> str | None:
-        """The filmstrip PNG (and GIF) of one candidate's episode, from a side camera that follows the torso."""
+        """The filmstrip PNG (and GIF) of one candidate's episode, from a still side camera framing its path."""
         from torchgrow.bodies.mujoco.render import save_filmstrip
 
         return save_filmstrip(self, fire, png, gif, title=title, gif_every=max(1, self.steps // 25))

@@ -3,12 +3,13 @@
 The body is the thesis' robot under physics (5.4); these helpers replay one
 candidate's command sequence through a one-candidate episode of the body
 (``body.start(1, ...)``, the very episode ``body.rollout`` computes) and render
-the simulation from the side with a camera that tracks the torso, so that
-forward motion (+x) runs left to right over the checkered floor.
+the simulation from the side with a still camera that frames the torso's
+whole path (found by a dry run of the same commands), so that forward motion
+(+x) runs left to right over the checkered floor.
 
 Headless rendering needs an offscreen OpenGL context.  MuJoCo picks its GL
 backend from the environment variable ``MUJOCO_GL`` once, when ``mujoco`` is
-first imported (and ``torchgrow.bodies`` imports it), falling back to GLFW,
+first imported, falling back to GLFW,
 which needs a display.  Setting ``MUJOCO_GL`` after that import has no effect
 on ``mujoco.Renderer``; so this module chooses the backend itself whenever it
 renders: ``MUJOCO_GL`` as it is *now*, or ``egl`` when it is unset (Linux; on
@@ -39,7 +40,7 @@ from torchgrow.bodies.base import Rollout
 logging.getLogger("OpenGL").setLevel(logging.WARNING)  # PyOpenGL's INFO lines would reach a Hydra run's console
 
 CAMERA_DISTANCE = 0.9
-"""The tracking camera's distance from the torso (m)."""
+"""The camera's least distance from the middle of the torso's path (m); a longer path backs it off."""
 CAMERA_ELEVATION = -20.0
 """Degrees: the camera looks slightly down on the robot."""
 CAMERA_AZIMUTH = 90.0
@@ -210,13 +211,27 @@ def _commands(body: Any, fire: torch.Tensor | np.ndarray) -> torch.Tensor:
     return fire.to(torch.bool)
 
 
-def _camera(model: Any) -> Any:
+def _path(body: Any, fire: torch.Tensor) -> tuple[float, float, float]:
+    """The torso's x range (start to farthest) and mean y over the episode of ``fire``, from a dry run."""
+    ep = body.start(1, device=torch.device("cpu"), dtype=torch.float32)
+    xs, ys = [float(ep.qpos[0, 0])], [float(ep.qpos[0, 1])]
+    for k in range(fire.shape[0]):
+        ep.step(fire[k : k + 1])
+        xs.append(float(ep.qpos[0, 0]))
+        ys.append(float(ep.qpos[0, 1]))
+    return min(xs), max(xs), sum(ys) / len(ys)
+
+
+def _camera(body: Any, fire: torch.Tensor) -> Any:
+    """A still side camera that frames the torso's whole path, so the ground stays put and the robot moves."""
     import mujoco
 
+    lo, hi, y = _path(body, fire)
     cam = mujoco.MjvCamera()
-    cam.type = mujoco.mjtCamera.mjCAMERA_TRACKING
-    cam.trackbodyid = model.body("torso").id
-    cam.distance, cam.elevation, cam.azimuth = CAMERA_DISTANCE, CAMERA_ELEVATION, CAMERA_AZIMUTH
+    cam.type = mujoco.mjtCamera.mjCAMERA_FREE
+    cam.lookat[:] = ((lo + hi) / 2, y, 0.05)
+    cam.distance = max(CAMERA_DISTANCE, 0.6 + 1.1 * (hi - lo))
+    cam.elevation, cam.azimuth = CAMERA_ELEVATION, CAMERA_AZIMUTH
     return cam
 
 
@@ -231,9 +246,9 @@ def _replay(body: Any, fire: torch.Tensor, at: Iterable[int], width: int, height
     frames: list[np.ndarray] = []
     steps: list[int] = []
     xs: list[float] = []
+    cam = _camera(body, fire)
     ep = body.start(1, device=torch.device("cpu"), dtype=torch.float32)
     model = ep.sim.get_model(0)
-    cam = _camera(model)
     data = None
     with _renderer(body.model, height, width) as renderer:
 
