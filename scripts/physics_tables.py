@@ -3,8 +3,8 @@
 ``python scripts/physics_tables.py RUNS_DIR [--compare docs/compare/mujoco_trot] [--img docs/img/physics]``
 
 RUNS_DIR holds ``<experiment>_s<seed>/`` run directories of ``mujoco_trot``,
-``mujoco_trot_2dof`` and ``mujoco_biped``.  The median run's filmstrip, GIF and
-leg trace of each experiment are copied beside the pages.
+``mujoco_trot_2dof`` and ``mujoco_biped``.  The median run's network file is
+rendered again (filmstrip and GIF) and its leg trace copied beside the pages.
 """
 
 from __future__ import annotations
@@ -14,6 +14,10 @@ import shutil
 import statistics
 from pathlib import Path
 
+from torchgrow.bodies import make_body
+from torchgrow.engine import simulate_network
+from torchgrow.io import load_network
+from torchgrow.neurons import FIRING_LEVEL
 from torchgrow.physics_report import load_runs, replace_block, run_table
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -23,6 +27,15 @@ EXPERIMENTS = ("mujoco_trot", "mujoco_trot_2dof", "mujoco_biped")
 def _median_run(runs: list[dict]) -> dict:
     med = statistics.median_low([r["best_fitness"] for r in runs])
     return next(r for r in runs if r["best_fitness"] == med)
+
+
+def film(network_file: Path, png: Path) -> str | None:
+    """Render the saved network on its recorded body again: ``png`` and its GIF, or the reason why not."""
+    net, data = load_network(network_file)
+    body = make_body(data["body"]["name"], **data["body"]["settings"])
+    sim = simulate_network(net, body)
+    fire = sim.outputs[:, 0][:, list(net.outputs)] > FIRING_LEVEL
+    return body.film(fire, png, png.with_suffix(".gif"), title=f"{network_file.parent.name}: {net.module_sizes}")
 
 
 def main() -> None:
@@ -41,12 +54,13 @@ def main() -> None:
             continue
         med = _median_run(runs)
         pics = []
-        names = (("film.png", f"{name}_film.png"), ("film.gif", f"{name}.gif"), ("legs.png", f"{name}_legs.png"))
-        for src, dst in names:
-            path = Path(med["run_dir"]) / src
-            if path.exists():
-                shutil.copyfile(path, args.img / dst)
-                pics.append(f"![{name} {src}](img/physics/{dst})")
+        shutil.copyfile(Path(med["run_dir"]) / "legs.png", args.img / f"{name}_legs.png")
+        reason = film(Path(med["run_dir"]) / "network.json", args.img / f"{name}_film.png")
+        if reason is None:
+            pics += [f"![{name} filmstrip](img/physics/{name}_film.png)", f"![{name} GIF](img/physics/{name}_film.gif)"]
+        else:
+            print(f"{name}: no filmstrip: {reason}")
+        pics.append(f"![{name} hip traces](img/physics/{name}_legs.png)")
         block += [f"Median run (seed {med['seed']}, {med['best_fitness']:.3f} m):", "", *pics, ""]
     table = args.compare / "compare.md"
     if table.exists():

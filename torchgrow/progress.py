@@ -68,9 +68,12 @@ class Progress:
             self._bar = tqdm(total=None, desc="module", file=self.stream, leave=False, unit="gen")
         self._bar.n = module_gen
         self._bar.set_postfix_str(
-            f"best {of_max(best, self.max_fitness)}, mean {mean:.3g}, {evals_per_s:,.0f} evals/s", refresh=False
+            f"best {of_max(best, self.max_fitness)}, mean {self._mean(mean)}, {evals_per_s:,.0f} evals/s", refresh=False
         )
         self._bar.refresh()
+
+    def _mean(self, mean: float) -> str:
+        return f"{mean:.1f}" if self.max_fitness is not None else f"{mean:.3f} m"
 
     def module_end(self, record: ModuleRecord) -> None:
         """The module is finished: replace its bar by the one-line summary."""
