@@ -21,7 +21,7 @@ from pathlib import Path
 from torchgrow.cli.run_notes import es_line, placement_line
 from torchgrow.figures import save_figure
 from torchgrow.growth import at_maximum
-from torchgrow.physics_report import physics_block, replace_block
+from torchgrow.physics_report import physics_block, replace_block, run_table
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -134,7 +134,13 @@ def stage_legs(name: str, run: dict, img_dir: Path, doc_dir: Path) -> list[str]:
 
 
 def experiment_section(name: str, runs: list[dict], img_dir: Path, doc_dir: Path) -> list[str]:
-    """Markdown lines for one experiment: a row per stage and the median run's figures."""
+    """Markdown lines for one experiment: a row per stage and the median run's figures.
+
+    A physics experiment (no known maximum: metres, not a share of one) gets
+    the physics table of ``torchgrow.physics_report``, every seed a row.
+    """
+    if runs[0]["max_fitness"] is None:
+        return run_table(name, [{**r, "run_dir": str(r["_dir"])} for r in runs])
     where, claim = THESIS.get(name, ("", ""))
     seeds = [r["seed"] for r in runs]
     lines = [

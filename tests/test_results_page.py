@@ -144,3 +144,19 @@ def test_stage_legs_draws_each_earlier_stage_of_a_real_curriculum_run(tmp_path):
     assert (tmp_path / "docs" / "img" / "biped_2dof_legs_walk_1dof.png").stat().st_size > 0
     run["stages"][0]["best_fitness"] = summary["stages"][0]["best_fitness"] + 1  # not the network stage 1 left
     assert _results_module().stage_legs("biped_2dof", run, tmp_path / "docs" / "img", tmp_path / "docs") == []
+
+
+def test_a_physics_experiment_gets_its_metres_table_not_a_share_of_a_maximum(tmp_path):
+    for seed, best in enumerate([0.5, 0.8]):
+        d = tmp_path / "runs" / "mujoco_trot" / f"seed{seed}"
+        d.mkdir(parents=True)
+        summary = {
+            "seed": seed, "best_fitness": best, "max_fitness": None, "module_fitness": [best], "neurons": 4,
+            "generations": 40, "evaluations": 5760, "wall_s": 100.0, "stages": [{"name": "main", "best_fitness": best}],
+            "gait": {"speed_m_s": best / 5, "flipped": False, "strokes": {"FL": 3}, "mean_stroke": 40, "strides": True},
+        }
+        (d / "summary.json").write_text(json.dumps(summary))
+    mod = _results_module()
+    lines = mod.experiment_section("mujoco_trot", mod._runs(tmp_path / "runs" / "mujoco_trot"), tmp_path, tmp_path)
+    text = "\n".join(lines)
+    assert "| 0 | 0.500 |" in text and "| 1 | 0.800 |" in text and "% of max" not in text
