@@ -87,7 +87,7 @@ def test_cli_physics_run_writes_gait_and_filmstrips_or_says_why_not(tmp_path):
     proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "grow.py"), *args], capture_output=True,
                           text=True, cwd=ROOT, timeout=300)
     assert proc.returncode == 0, proc.stderr
-    assert "no known maximum" in proc.stdout and " m with " in proc.stdout
+    assert "no known maximum" in proc.stdout and " m with " in proc.stdout and "gait: " in proc.stdout
     summary = json.loads((run / "summary.json").read_text())
     assert summary["max_fitness"] is None
     assert {"distance_m", "speed_m_s", "flipped", "strokes", "strides"} <= set(summary["gait"])

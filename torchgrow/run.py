@@ -244,6 +244,14 @@ def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO
             file=out,
             flush=True,
         )
+        if gait:
+            strokes = ", ".join(f"{leg} {n}" for leg, n in gait["strokes"].items())
+            print(
+                f"gait: {gait['speed_m_s']:.3f} m/s, power strokes {strokes}, "
+                f"{'strides' if gait['strides'] else 'does not stride'}{', flipped' if gait['flipped'] else ''}",
+                file=out,
+                flush=True,
+            )
         print(f"run dir: {run_dir.resolve()}", file=out, flush=True)
     return summary
 
