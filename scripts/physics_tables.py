@@ -18,7 +18,7 @@ from torchgrow.bodies import make_body
 from torchgrow.engine import simulate_network
 from torchgrow.io import load_network
 from torchgrow.neurons import FIRING_LEVEL
-from torchgrow.physics_report import load_runs, replace_block, run_table
+from torchgrow.physics_report import equal_evaluations, load_runs, replace_block, run_table
 
 ROOT = Path(__file__).resolve().parents[1]
 EXPERIMENTS = ("mujoco_trot", "mujoco_trot_2dof", "mujoco_biped")
@@ -65,6 +65,15 @@ def main() -> None:
     table = args.compare / "compare.md"
     if table.exists():
         block += ["### Peers on mujoco_trot (scripts/compare.py)", "", table.read_text().strip(), ""]
+        curves = args.compare / "compare_curves.csv"
+        if curves.exists():
+            block += [
+                "At equal evaluations: each method's best distance after as many evaluations as growth spent "
+                "in that seed (growth stops by its own patience, before the budget):",
+                "",
+                *equal_evaluations(curves),
+                "",
+            ]
         plot = args.compare / "compare.png"
         if plot.exists():
             shutil.copyfile(plot, args.img / "mujoco_trot_compare.png")

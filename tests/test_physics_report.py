@@ -45,3 +45,15 @@ def test_the_block_is_replaced_in_place_and_can_be_read_back(tmp_path: Path) -> 
     assert text.count(BEGIN) == 1 and text.count(END) == 1 and "one" not in text
     assert text.startswith("# Title\n\nintro\n") and physics_block(text) == ["two", "lines"]
     assert physics_block("no block") is None
+
+
+def test_equal_evaluations_reads_each_method_at_growths_spend(tmp_path: Path) -> None:
+    from torchgrow.physics_report import equal_evaluations
+
+    rows = ["method,seed,evaluations,best_fitness", "grow,0,100,0.2", "grow,0,200,0.4",
+            "cpg,0,150,0.3", "cpg,0,250,0.9", "fixed_es,0,300,1.0"]
+    path = tmp_path / "curves.csv"
+    path.write_text("\n".join(rows) + "\n")
+    lines = equal_evaluations(path)
+    assert lines[0] == "| seed | grow evaluations | grow (m) | cpg (m) | fixed_es (m) |"
+    assert lines[2] == "| 0 | 200 | 0.400 | 0.300 | - |"  # cpg's 0.9 came after 200 evaluations

@@ -79,6 +79,50 @@ def run_table(experiment: str, runs: list[dict]) -> list[str]:
     return [*lines, ""]
 
 
+def equal_evaluations(curves_csv: Path, reference: str = "grow") -> list[str]:
+    """Each method's best distance at the evaluations ``reference`` used, seed by seed (``compare_curves.csv``).
+
+    A method's best at E evaluations is the best of its curve points at or below
+    E; a reference run that stopped early by its own rule (growth's patience)
+    is so compared at the evaluations it spent, not at the whole budget.
+    """
+    import csv
+
+    curves: dict[tuple[str, int], list[tuple[int, float]]] = {}
+    with curves_csv.open() as fh:
+        for row in csv.DictReader(fh):
+            curves.setdefault((row["method"], int(row["seed"])), []).append(
+                (int(row["evaluations"]), float(row["best_fitness"]))
+            )
+    methods = sorted({m for m, _ in curves}, key=lambda m: (m != reference, m))
+    seeds = sorted({s for m, s in curves if m == reference})
+    if not seeds:
+        return []
+
+    def best_at(method: str, seed: int, evals: int) -> float | None:
+        points = [b for e, b in curves.get((method, seed), []) if e <= evals]
+        return max(points) if points else None
+
+    lines = [
+        f"| seed | {reference} evaluations | " + " | ".join(f"{m} (m)" for m in methods) + " |",
+        "|---|---|" + "---|" * len(methods),
+    ]
+    at: dict[str, list[float]] = {m: [] for m in methods}
+    for seed in seeds:
+        evals = max(e for e, _ in curves[(reference, seed)])
+        cells = []
+        for m in methods:
+            b = best_at(m, seed, evals)
+            if b is not None:
+                at[m].append(b)
+            cells.append("-" if b is None else f"{b:.3f}")
+        lines.append(f"| {seed} | {evals:,} | " + " | ".join(cells) + " |")
+    lines.append(
+        "| median | | " + " | ".join(f"{statistics.median(v):.3f}" if v else "-" for v in at.values()) + " |"
+    )
+    return lines
+
+
 def physics_block(text: str) -> list[str] | None:
     """The lines of a page's generated physics block (without its markers), or None if it has none."""
     if BEGIN not in text or END not in text:
