@@ -89,6 +89,7 @@ class PhysicsSchema:
     sensors: List[str] = field(default_factory=list)  # noqa: UP006
     threads: int = 0
     lift_pulse: int = 1
+    lift_positions: int = 10
 
 
 def neuron_schema(model: NeuronModel) -> type:

@@ -16,3 +16,4 @@ substeps: 2        # physics steps (0.005 s) per network step: 500 steps = 5 s
 sensors: []        # any of hip, contact, tilt: fed to the network (closed loop)
 threads: 0         # mujoco.batch threads (0: one per CPU); results are the same at any count
 lift_pulse: 1      # dof 2: 1 lifts a leg on a fired output, 0 on a silent one
+lift_positions: 10  # dof 2: the lift's own counter (5.4's "same motor mechanism"): 10 steps to a full lift

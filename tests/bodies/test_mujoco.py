@@ -160,3 +160,35 @@ def test_power_strokes_count_full_backward_swings_not_shuffles_or_one_lunge():
     roll = body.rollout(trot(500))
     gait = body.report(roll.positions[:, 0], {k: v[:1] for k, v in roll.extras.items()})
     assert gait["strides"] and min(gait["strokes"].values()) >= 4  # the scripted trot: 5 cycles of 100 steps
+
+
+def test_a_shuffle_and_a_toggling_lift_do_not_carry_the_body():
+    """Vibration earns nothing: hips shuffling by one position at the back, lifts toggling every step.
+
+    With a bang-bang lift servo this pattern moved the 2-DOF body 0.35 m in 5 s
+    (and a grown network 3.4 m); on the thesis' counter (5.4) the lift moves one
+    position a step, and the body only makes its first stroke's worth.
+    """
+    steps = 500
+    k = torch.arange(steps)
+    hips = ((k < 25) | (k % 2 == 0))[:, None].expand(steps, 4)
+    lifts = (k % 2 == 0)[:, None].expand(steps, 4)
+    fire = torch.cat([hips, lifts], 1)[:, None]
+    assert float(make_body("mujoco_quadruped", dof=2, threads=1).rollout(fire).fitness[0]) < 0.1
+    assert float(make_body("mujoco_quadruped", dof=1, threads=1).rollout(fire[..., :4]).fitness[0]) < 0.1
+
+
+def test_the_lift_servo_follows_its_own_counter():
+    body = make_body("mujoco_quadruped", dof=2, steps=20, threads=1, lift_positions=4)
+    ep = body.start(1, device=CPU, dtype=torch.float32)
+    up = torch.tensor([[False] * 4 + [True, False, True, False]])
+    for _ in range(3):
+        ep.step(up)
+    assert ep.lift_counter.tolist() == [[3, 0, 3, 0]]
+    assert ep.ctrl[0, 4:].tolist() == pytest.approx([0.6 * 3 / 4, 0.0, 0.6 * 3 / 4, 0.0])  # FL, RL on the left: +
+    for _ in range(3):
+        ep.step(up)
+    assert ep.lift_counter.tolist() == [[4, 0, 4, 0]]  # clipped at a full lift
+    lo = make_body("mujoco_quadruped", dof=2, steps=20, threads=1, lift_pulse=0).start(1, device=CPU, dtype=torch.float32)
+    lo.step(torch.zeros(1, 8, dtype=torch.bool))
+    assert lo.lift_counter.tolist() == [[1, 1, 1, 1]]  # lift_pulse 0: a silent output lifts

@@ -6,9 +6,14 @@ back on a step its output fires and one forward otherwise, clipped at both ends.
 The counter is the target of the hip's position servo, mapped linearly onto the
 hip's angle range ``[-hip_range, +hip_range]`` (radians; positive swings the foot
 back).  With ``dof: 2`` each leg's lift servo (7.3's second active DOF) rolls
-the leg outwards, off the ground, on a step its lift output says so
-(``lift_pulse`` as on the step-counting legs: 1 lifts on a fired output, 0 on a
-silent one) and puts it down otherwise.  Outputs are ordered as on
+the leg outwards, off the ground.  The thesis drives it by "the same motor
+mechanism" (5.4): a lift counter of ``lift_positions`` positions moves one up
+on a step its lift output says so (``lift_pulse`` as on the step-counting legs:
+1 lifts on a fired output, 0 on a silent one) and one down otherwise, and the
+servo's target is the counter's share of the full lift.  A lift output that
+toggles every step therefore moves the leg by one position: a bang-bang lift
+servo instead let a body scoot 3.4 m in 5 s on vibration alone (its hips
+shuffling at the back of their range).  Outputs are ordered as on
 ``LeggedBody``: the hips of the legs in order, then their lifts.
 
 One network step is ``substeps`` physics steps of ``model.TIMESTEP`` (0.01 s by
@@ -124,6 +129,7 @@ class PhysicsLegged(Body):
         sensors: list[str] | tuple[str, ...] = (),
         threads: int = 0,
         lift_pulse: int = 1,
+        lift_positions: int = 10,
     ) -> None:
         if not mujoco_available():
             raise ValueError(NEEDS)
@@ -142,6 +148,9 @@ class PhysicsLegged(Body):
             raise ValueError(f"threads={threads}: expected >= 0 (0: one per CPU)")
         if lift_pulse not in (0, 1):
             raise ValueError(f"lift_pulse={lift_pulse}: expected 1 (a fired output lifts the leg) or 0 (a silent one)")
+        if isinstance(lift_positions, bool) or not isinstance(lift_positions, int) or lift_positions < 1:
+            raise ValueError(f"lift_positions={lift_positions!r}: expected an integer >= 1 (steps to a full lift)")
+        self.lift_positions = lift_positions
         unknown = [s for s in sensors if s not in SENSORS]
         if unknown or len(set(sensors)) != len(sensors):
             raise ValueError(f"sensors={list(sensors)}: expected distinct names from {', '.join(SENSORS)}")
@@ -250,6 +259,7 @@ class PhysicsLegged(Body):
             "hip_range": self.hip_range,
             "dof": self.dof,
             "lift_pulse": self.lift_pulse,
+            "lift_positions": self.lift_positions,
             "substeps": self.substeps,
             "seconds_per_step": self.seconds_per_step,
             "sensors": list(self.sensors),
@@ -267,6 +277,7 @@ class PhysicsLegged(Body):
             "sensors": list(self.sensors),
             "threads": self.threads,
             "lift_pulse": self.lift_pulse,
+            "lift_positions": self.lift_positions,
         }
 
 
@@ -288,6 +299,7 @@ class PhysicsEpisode(Episode):
         self.torso = m.body("torso").id
         side = np.array([1.0 if leg.y >= 0 else -1.0 for leg in body.spec.legs])
         self.lift_target = side * body.spec.lift
+        self.lift_counter = np.zeros((batch, n), dtype=np.int64)
         self.counter = np.zeros((batch, n), dtype=np.int64)
         self.x0 = self.qpos[:, 0].copy()
         self.frozen = np.full(batch, np.nan)
@@ -320,7 +332,9 @@ class PhysicsEpisode(Episode):
         self.ctrl[:, :n] = self.counter * (2.0 * body.hip_range / body.positions) - body.hip_range
         if body.dof == 2:
             lifted = cmd[:, n:] if body.lift_pulse == 1 else ~cmd[:, n:]
-            self.ctrl[:, n:] = np.where(lifted, self.lift_target, 0.0)
+            self.lift_counter += np.where(lifted, 1, -1)
+            np.clip(self.lift_counter, 0, body.lift_positions, out=self.lift_counter)
+            self.ctrl[:, n:] = self.lift_counter * (self.lift_target / body.lift_positions)
         self.sim.step(nstep=body.substeps)
         up = self.xmat[:, self.torso, 8]
         flipping = (up < FLIP_COS) & np.isnan(self.frozen)
