@@ -189,6 +189,7 @@ def test_the_lift_servo_follows_its_own_counter():
     for _ in range(3):
         ep.step(up)
     assert ep.lift_counter.tolist() == [[4, 0, 4, 0]]  # clipped at a full lift
-    lo = make_body("mujoco_quadruped", dof=2, steps=20, threads=1, lift_pulse=0).start(1, device=CPU, dtype=torch.float32)
+    body0 = make_body("mujoco_quadruped", dof=2, steps=20, threads=1, lift_pulse=0)
+    lo = body0.start(1, device=CPU, dtype=torch.float32)
     lo.step(torch.zeros(1, 8, dtype=torch.bool))
     assert lo.lift_counter.tolist() == [[1, 1, 1, 1]]  # lift_pulse 0: a silent output lifts
