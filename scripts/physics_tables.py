@@ -1,6 +1,7 @@
 """Write the physics runs' tables into docs/physics.md and docs/results.md (generated, never by hand).
 
-``python scripts/physics_tables.py RUNS_DIR [--compare docs/compare/mujoco_trot] [--img docs/img/physics]``
+``python scripts/physics_tables.py RUNS_DIR [--compare docs/compare/mujoco_trot] [--img docs/img/physics]
+[--bench bench.json]``
 
 RUNS_DIR holds ``<experiment>_s<seed>/`` run directories of ``mujoco_trot``,
 ``mujoco_trot_2dof`` and ``mujoco_biped``.  The median run's network file is
@@ -10,6 +11,7 @@ rendered again (filmstrip and GIF) and its leg trace copied beside the pages.
 from __future__ import annotations
 
 import argparse
+import json
 import shutil
 import statistics
 from pathlib import Path
@@ -18,7 +20,7 @@ from torchgrow.bodies import make_body
 from torchgrow.engine import simulate_network
 from torchgrow.io import load_network
 from torchgrow.neurons import FIRING_LEVEL
-from torchgrow.physics_report import equal_evaluations, load_runs, replace_block, run_table
+from torchgrow.physics_report import bench_lines, equal_evaluations, load_runs, replace_block, run_table
 
 ROOT = Path(__file__).resolve().parents[1]
 EXPERIMENTS = ("mujoco_trot", "mujoco_trot_2dof", "mujoco_biped")
@@ -44,6 +46,7 @@ def main() -> None:
     ap.add_argument("runs", type=Path)
     ap.add_argument("--compare", type=Path, default=ROOT / "docs" / "compare" / "mujoco_trot")
     ap.add_argument("--img", type=Path, default=ROOT / "docs" / "img" / "physics")
+    ap.add_argument("--bench", type=Path, default=None, help="the JSON of scripts/bench.py --json")
     args = ap.parse_args()
     args.img.mkdir(parents=True, exist_ok=True)
     block: list[str] = []
@@ -64,7 +67,8 @@ def main() -> None:
         block += [f"Median run (seed {med['seed']}, {med['best_fitness']:.3f} m):", "", *pics, ""]
     table = args.compare / "compare.md"
     if table.exists():
-        block += ["### Peers on mujoco_trot (scripts/compare.py)", "", table.read_text().strip(), ""]
+        text = "\n".join(line for line in table.read_text().strip().split("\n") if not line.startswith("# "))
+        block += ["### Peers on mujoco_trot (scripts/compare.py)", "", text.strip(), ""]
         curves = args.compare / "compare_curves.csv"
         if curves.exists():
             block += [
@@ -78,6 +82,8 @@ def main() -> None:
         if plot.exists():
             shutil.copyfile(plot, args.img / "mujoco_trot_compare.png")
             block += ["![comparison](img/physics/mujoco_trot_compare.png)", ""]
+    if args.bench is not None:
+        block += ["### Speed (scripts/bench.py)", "", *bench_lines(json.loads(args.bench.read_text())), ""]
     for page in (ROOT / "docs" / "physics.md", ROOT / "docs" / "results.md"):
         replace_block(page, ["## Physics bodies (generated)", "", *block])
         print(f"wrote {page}")

@@ -123,6 +123,26 @@ def equal_evaluations(curves_csv: Path, reference: str = "grow") -> list[str]:
     return lines
 
 
+def bench_lines(data: dict) -> list[str]:
+    """The physics part of ``scripts/bench.py --json``: generation vs raw ``mujoco.batch`` time, and vs neat-python."""
+    lines = [
+        f"`python scripts/bench.py --json`: {data['candidates']} candidates x {data['steps']} steps, torch "
+        f"{data.get('torch', '')}, {data['threads']} threads; physics on `mujoco_quadruped` (1 DOF), the raw "
+        "loop replaying the same controls on a fresh `mujoco.batch.Batch` with no network.",
+        "",
+        "| neurons | generation ms | raw physics ms | network + adapter overhead (median) | (fastest runs) "
+        "| engine vs neat-python RecurrentNetwork (biped) | engine vs pure Python (biped) |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for size, ms in data["physics_ms_per_generation"].items():
+        lines.append(
+            f"| {size} | {ms:.0f} | {data['raw_physics_ms'][size]:.0f} | {data['physics_overhead_pct'][size]:.1f}% | "
+            f"{data['physics_overhead_best_pct'][size]:.1f}% | {data['ratio_vs_neat'][size]:.0f}x | "
+            f"{data['ratio_vs_python'][size]:.0f}x |"
+        )
+    return lines
+
+
 def physics_block(text: str) -> list[str] | None:
     """The lines of a page's generated physics block (without its markers), or None if it has none."""
     if BEGIN not in text or END not in text:
