@@ -35,6 +35,8 @@ from __future__ import annotations
 
 import time
 import warnings
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 import torch
@@ -58,6 +60,46 @@ def _scaling(spec: GenomeSpec) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.n
     half = (hi - lo) / 2
     half = np.where(half > 0, half, np.maximum((upper - lower) / 2, 1.0))  # a fixed initial value
     return mid, half, (lower - mid) / half, (upper - mid) / half
+
+
+def cma_options(rng: np.random.Generator, popsize: int, bounds: list) -> dict:
+    """cma's options for one run: a seed drawn from ``rng`` (cma reads 0 as the clock), the population, silence."""
+    return {
+        "seed": int(rng.integers(1, 2**31 - 1)),
+        "popsize": popsize,
+        "bounds": bounds,
+        "verbose": -9,
+        "verb_log": 0,
+        "verb_disp": 0,
+    }
+
+
+def cma_run(
+    cma: Any,
+    x0: np.ndarray,
+    sigma0: float,
+    opts: dict,
+    *,
+    rec: Recorder,
+    popsize: int,
+    score: Callable[[np.ndarray], torch.Tensor],
+    stops: dict[str, int],
+) -> None:
+    """One CMA-ES run from ``x0``: ask, score (P,) fitness, record, tell, until the budget or cma stops it.
+
+    Each stop reason cma gives is counted in ``stops``; fitness is maximised
+    (cma minimises the negated values).
+    """
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        es = cma.CMAEvolutionStrategy(x0, sigma0, opts)
+        while rec.room_for(popsize) and not es.stop():
+            z = np.asarray(es.ask())
+            fitness = score(z).double().cpu()
+            rec.record(popsize, float(fitness.max()))
+            es.tell(list(z), (-fitness.numpy()).tolist())
+        for reason in es.stop():
+            stops[reason] = stops.get(reason, 0) + 1
 
 
 def run_cmaes(
@@ -91,26 +133,13 @@ def run_cmaes(
         while rec.room_for(popsize):
             restarts += 1
             x0 = rng.uniform(np.maximum(z_lo, -1.0), np.minimum(z_hi, 1.0))
-            opts = {
-                "seed": int(rng.integers(1, 2**31 - 1)),
-                "popsize": popsize,
-                "bounds": [list(z_lo), list(z_hi)],
-                "verbose": -9,
-                "verb_log": 0,
-                "verb_disp": 0,
-            }
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore")
-                es = cma.CMAEvolutionStrategy(x0, sigma0, opts)
-                while rec.room_for(popsize) and not es.stop():
-                    z = np.asarray(es.ask())
-                    genes = torch.as_tensor(mid + half * z, dtype=torch.float32, device=device)
-                    pop = Population(spec.clamp(genes), status)
-                    fitness = evaluate(spec, pop, task.body)
-                    rec.record(popsize, float(fitness.max()))
-                    es.tell(list(z), (-fitness.double().cpu().numpy()).tolist())
-                for reason in es.stop():
-                    stops[reason] = stops.get(reason, 0) + 1
+            opts = cma_options(rng, popsize, [list(z_lo), list(z_hi)])
+
+            def score(z: np.ndarray) -> torch.Tensor:
+                genes = torch.as_tensor(mid + half * z, dtype=torch.float32, device=device)
+                return evaluate(spec, Population(spec.clamp(genes), status), task.body)
+
+            cma_run(cma, x0, sigma0, opts, rec=rec, popsize=popsize, score=score, stops=stops)
     finally:
         np.random.set_state(saved)
     return rec.result(

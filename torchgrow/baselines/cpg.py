@@ -54,12 +54,12 @@ from __future__ import annotations
 
 import math
 import time
-import warnings
 from dataclasses import dataclass
 
 import numpy as np
 import torch
 
+from torchgrow.baselines.cmaes import cma_options, cma_run
 from torchgrow.baselines.result import BaselineResult, Recorder
 from torchgrow.baselines.task import Task
 from torchgrow.bodies.base import Body
@@ -228,28 +228,19 @@ def run_cpg(
                 break
             restarts += 1
             pops.append(pop)
-            opts = {
-                "seed": int(rng.integers(1, 2**31 - 1)),
-                "popsize": pop,
-                "bounds": bounds(lay),
-                "verbose": -9,
-                "verb_log": 0,
-                "verb_disp": 0,
-            }
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore")
-                es = cma.CMAEvolutionStrategy(rng.uniform(0.0, 1.0, lay.genes), sigma0, opts)
-                while rec.room_for(pop) and not es.stop():
-                    z = np.asarray(es.ask())
-                    params = decode(z, lay)
-                    fitness = evaluate_cpg(params, lay, body, device=device).double().cpu()
-                    top = int(fitness.argmax())
-                    rec.record(pop, float(fitness[top]))
-                    if float(fitness[top]) > best[0]:
-                        best = (float(fitness[top]), params[top])
-                    es.tell(list(z), (-fitness.numpy()).tolist())
-                for reason in es.stop():
-                    stops[reason] = stops.get(reason, 0) + 1
+            opts = cma_options(rng, pop, bounds(lay))
+
+            def score(z: np.ndarray) -> torch.Tensor:
+                nonlocal best
+                params = decode(z, lay)
+                fitness = evaluate_cpg(params, lay, body, device=device)
+                top = int(fitness.argmax())
+                if float(fitness[top]) > best[0]:
+                    best = (float(fitness[top]), params[top])
+                return fitness
+
+            x0 = rng.uniform(0.0, 1.0, lay.genes)
+            cma_run(cma, x0, sigma0, opts, rec=rec, popsize=pop, score=score, stops=stops)
     finally:
         np.random.set_state(saved)
     return rec.result(
