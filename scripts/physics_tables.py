@@ -1,6 +1,6 @@
 """Write the physics runs' tables into docs/physics.md and docs/results.md (generated, never by hand).
 
-``python scripts/physics_tables.py RUNS_DIR [--compare docs/compare/mujoco_trot] [--img docs/img/physics]
+``python scripts/physics_tables.py RUNS_DIR [--compare DIR ...] [--img docs/img/physics]
 [--bench bench.json]``
 
 RUNS_DIR holds ``<experiment>_s<seed>/`` run directories of ``mujoco_trot``,
@@ -40,11 +40,34 @@ def film(network_file: Path, png: Path) -> str | None:
     return body.film(fire, png, png.with_suffix(".gif"), title=f"{network_file.parent.name}: {net.module_sizes}")
 
 
+def compare_section(compare: Path, img: Path) -> list[str]:
+    """A comparison directory's table, each method at growth's evaluations, and its plot."""
+    table = compare / "compare.md"
+    if not table.exists():
+        return []
+    text = "\n".join(line for line in table.read_text().strip().split("\n") if not line.startswith("# "))
+    lines = [f"### Peers on mujoco_trot (scripts/compare.py, {compare.name})", "", text.strip(), ""]
+    curves = compare / "compare_curves.csv"
+    if curves.exists():
+        lines += [
+            "At equal evaluations: each method's best distance after as many evaluations as growth spent "
+            "in that seed (growth stops by its own patience, before the budget):",
+            "",
+            *equal_evaluations(curves),
+            "",
+        ]
+    plot = compare / "compare.png"
+    if plot.exists():
+        shutil.copyfile(plot, img / f"{compare.name}_compare.png")
+        lines += [f"![comparison {compare.name}](img/physics/{compare.name}_compare.png)", ""]
+    return lines
+
+
 def main() -> None:
     """Build the tables and copy the median runs' pictures."""
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("runs", type=Path)
-    ap.add_argument("--compare", type=Path, default=ROOT / "docs" / "compare" / "mujoco_trot")
+    ap.add_argument("--compare", type=Path, nargs="+", default=[ROOT / "docs" / "compare" / "mujoco_trot"])
     ap.add_argument("--img", type=Path, default=ROOT / "docs" / "img" / "physics")
     ap.add_argument("--bench", type=Path, default=None, help="the JSON of scripts/bench.py --json")
     args = ap.parse_args()
@@ -65,23 +88,8 @@ def main() -> None:
             print(f"{name}: no filmstrip: {reason}")
         pics.append(f"![{name} hip traces](img/physics/{name}_legs.png)")
         block += [f"Median run (seed {med['seed']}, {med['best_fitness']:.3f} m):", "", *pics, ""]
-    table = args.compare / "compare.md"
-    if table.exists():
-        text = "\n".join(line for line in table.read_text().strip().split("\n") if not line.startswith("# "))
-        block += ["### Peers on mujoco_trot (scripts/compare.py)", "", text.strip(), ""]
-        curves = args.compare / "compare_curves.csv"
-        if curves.exists():
-            block += [
-                "At equal evaluations: each method's best distance after as many evaluations as growth spent "
-                "in that seed (growth stops by its own patience, before the budget):",
-                "",
-                *equal_evaluations(curves),
-                "",
-            ]
-        plot = args.compare / "compare.png"
-        if plot.exists():
-            shutil.copyfile(plot, args.img / "mujoco_trot_compare.png")
-            block += ["![comparison](img/physics/mujoco_trot_compare.png)", ""]
+    for compare in args.compare:
+        block += compare_section(compare, args.img)
     if args.bench is not None:
         block += ["### Speed (scripts/bench.py)", "", *bench_lines(json.loads(args.bench.read_text())), ""]
     for page in (ROOT / "docs" / "physics.md", ROOT / "docs" / "results.md"):
