@@ -9,7 +9,7 @@ import torch
 pytest.importorskip("mujoco")
 
 from torchgrow.bodies import make_body  # noqa: E402
-from torchgrow.bodies.mujoco import render  # noqa: E402
+from torchgrow.bodies.mujoco import gl, render  # noqa: E402
 
 STEPS = 100
 
@@ -47,7 +47,7 @@ def test_reason_is_none_or_one_line_and_cached():
 
 def test_disabled_backend_gives_a_reason(monkeypatch):
     monkeypatch.setenv("MUJOCO_GL", "off")
-    monkeypatch.setattr(render, "_reason", render._UNKNOWN)
+    monkeypatch.setattr(gl, "_reason", gl._UNKNOWN)
     reason = render.gl_unavailable_reason()
     assert reason == "rendering disabled (MUJOCO_GL=off)"
 
@@ -130,7 +130,7 @@ def test_without_gl_nothing_is_written(quadruped, tmp_path, monkeypatch, how):
     if how == "function":
         monkeypatch.setattr(render, "gl_unavailable_reason", lambda: reason)
     else:
-        monkeypatch.setattr(render, "_reason", reason)
+        monkeypatch.setattr(gl, "_reason", reason)
     fire = trot(quadruped)
     got = render.save_filmstrip(quadruped, fire, tmp_path / "strip.png", tmp_path / "episode.gif")
     assert got == reason and "\n" not in got
