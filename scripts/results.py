@@ -6,7 +6,10 @@ For each experiment directory in RUNS_DIR (``<experiment>/seed<S>/summary.json``
 it tabulates, per stage, the median and range over seeds of the best fitness,
 its share of the maximum, neurons, modules, generations, evaluations and wall
 time, beside the thesis' own figures, and copies the leg trace and
-fitness-per-module figures of the median run next to the page.
+fitness-per-module figures of the median run next to the page.  A legged
+experiment also gets its gaits, stride or shuffle (``torchgrow.bodies.gait``):
+each run's ``gait`` from its summary, or, for a summary written before there
+was one, recomputed by simulating its ``network.json`` again.
 """
 
 from __future__ import annotations
@@ -181,6 +184,7 @@ def experiment_section(name: str, runs: list[dict], img_dir: Path, doc_dir: Path
             lines += [note, ""]
     order = sorted(range(len(runs)), key=lambda i: final[i])
     median_run = runs[order[len(order) // 2]]
+    lines += stride_lines(runs, median_run)
     lines += gait_section(name, median_run)
     img_dir.mkdir(parents=True, exist_ok=True)
     lines += stage_legs(name, median_run, img_dir, doc_dir)
@@ -192,6 +196,63 @@ def experiment_section(name: str, runs: list[dict], img_dir: Path, doc_dir: Path
             lines.append(f"![{name} {fig[:-4]} (seed {median_run['seed']})]({dst.relative_to(doc_dir).as_posix()})")
     lines.append("")
     return lines
+
+
+def run_gait(run: dict) -> tuple[dict | None, bool]:
+    """The gait report of a run's best network and whether it was recomputed (5.4, 6.2, 6.3).
+
+    The summary's ``gait`` where it has one; else, for a step-counting legged
+    body (its recorded description names legs and a contact band), the report
+    (``Body.report``) of the network in ``network.json`` simulated again on that
+    body.  (None, False) without one.
+    """
+    if "gait" in run:
+        return run["gait"], False
+    path = run["_dir"] / "network.json"
+    if not path.exists():
+        return None, False
+    from torchgrow.bodies import BODIES, make_body
+    from torchgrow.engine import simulate_network
+    from torchgrow.io import load_network
+
+    network, data = load_network(path)
+    info = data.get("body") or {}
+    if info.get("name") not in BODIES or "legs" not in info or "contact" not in info:
+        return None, False
+    body = make_body(info["name"], **info.get("settings", {}))
+    sim = simulate_network(network, body)
+    gait = body.report(sim.positions[:, 0], {k: v[:1] for k, v in sim.extras.items()})
+    return (gait, True) if gait else (None, False)
+
+
+def stride_lines(runs: list[dict], median_run: dict) -> list[str]:
+    """Stride or shuffle (``torchgrow.bodies.gait``): how many seeds stride, the mean strokes, the median run's gait.
+
+    Only for runs whose gait reports say it (``word``); empty otherwise.
+    """
+    found = [(r, *run_gait(r)) for r in runs]
+    legged = [(r, g, again) for r, g, again in found if g and "word" in g]
+    if not legged:
+        return []
+    strides = sum(g["word"] == "stride" for _, g, _ in legged)
+    strokes = [g["mean_stroke"] for _, g, _ in legged]
+    line = (
+        f"Gait: stride in {strides} of {len(legged)} seeds (a mean stroke below 5 positions is a shuffle); "
+        f"mean stroke {_span(strokes, '{:.1f}')} positions."
+    )
+    median = next((g for r, g, _ in legged if r is median_run), None)
+    if median is not None:
+        legs, duty = "/".join(median["duty_factor"]), "/".join(f"{d:.2f}" for d in median["duty_factor"].values())
+        offset = median.get("phase_offset")
+        phase = "" if offset is None else f", phase offset {offset:.2f}"
+        line += (
+            f" Median run (seed {median_run['seed']}): {median['word']}, mean stroke {median['mean_stroke']:g} "
+            f"positions, duty factor {legs} {duty}{phase}."
+        )
+    again = [str(r["seed"]) for r, _, recomputed in legged if recomputed]
+    if again:
+        line += f" Recomputed from the network files of seeds {', '.join(again)} (summaries without `gait`)."
+    return [line, ""]
 
 
 def gait_rows(run_dir: Path) -> list[tuple[str, dict[str, float]]]:

@@ -8,10 +8,11 @@ import torch
 from matplotlib.patches import Circle, FancyArrowPatch
 
 from tests.golden.thesis_network import thesis_network
-from torchgrow.bodies import Biped
+from torchgrow.bodies import Biped, Quadruped
 from torchgrow.figures import (
     body_legs_figure,
     fitness_per_module_figure,
+    leg_trace_figure,
     network_graph_figure,
     save_figure,
     sweep_figure,
@@ -34,6 +35,34 @@ def test_leg_trace_of_a_body_shades_its_ground_contact_band_and_labels_the_legs(
     assert [t.get_text() for t in ax.get_legend().get_texts()] == ["ground contact", "left leg", "right leg"]
     path = save_figure(fig, tmp_path / "legs.png")
     assert path.stat().st_size > 5000
+
+
+def test_leg_trace_zooms_into_the_last_40_steps_so_a_one_position_shuffle_shows():
+    steps = 500
+    left = torch.tensor([t if t <= 10 else (11 if t % 2 else 10) for t in range(1, steps + 1)])
+    positions = torch.stack([left, torch.cat([torch.zeros(1, dtype=left.dtype), left[:-1]])], dim=1)
+    fig = body_legs_figure(Biped(actuator=50, steps=steps), positions)
+    main, zoom = fig.axes
+    assert zoom.get_xlim() == (461, 500) and zoom.get_ylim() == (8.5, 12.5)  # the 10 <-> 11 steps fill it
+    assert zoom.get_title() == "zoom: steps 461-500" and len(zoom.lines) == 2
+    assert list(zoom.lines[0].get_ydata()) == left[460:].float().tolist()
+    assert main.get_ylim() == (-2, 52)
+    short = leg_trace_figure(positions[:40], contact=(10, 40))
+    assert len(short.axes) == 1
+    assert len(leg_trace_figure(positions, zoom=None).axes) == 1
+
+
+def test_leg_trace_colours_the_legs_by_gait_group_and_names_the_groups():
+    positions = torch.stack([torch.arange(100) % 40] * 4, dim=1)
+    fig = body_legs_figure(Quadruped(actuator=50, steps=100), positions)
+    main = fig.axes[0]
+    legend = main.get_legend()
+    assert [t.get_text() for t in legend.get_texts()] == ["ground contact", "FL leg", "FR leg", "RL leg", "RR leg"]
+    assert legend.get_title().get_text() == "gait groups: FL+RR | FR+RL"
+    colour = {line.get_label(): line.get_color() for line in main.lines}
+    style = {line.get_label(): line.get_linestyle() for line in main.lines}
+    assert colour["FL leg"] == colour["RR leg"] != colour["FR leg"] == colour["RL leg"]
+    assert style["FL leg"] != style["RR leg"] and style["FR leg"] != style["RL leg"]
 
 
 def test_fitness_per_module_marks_discarded_modules_and_the_maximum():

@@ -2,7 +2,8 @@
 
 The golden files in ``tests/golden/open_loop/`` were written by commit 32d8256, before
 the step-wise body protocol existed, with the configs below.  The same runs now
-must give byte-identical network files and the same summaries (less wall time).
+must give byte-identical network files and the same summaries (less wall time, and
+less the ``gait`` metrics a legged summary has gained since: the stride-rule issue).
 """
 
 from __future__ import annotations
@@ -34,4 +35,6 @@ def test_open_loop_runs_are_unchanged(case: str, tmp_path: Path) -> None:
     assert (tmp_path / case / "network.json").read_bytes() == (GOLDEN / f"{case}.network.json").read_bytes()
     summary = json.loads((tmp_path / case / "summary.json").read_text())
     summary.pop("wall_s")
+    gait = summary.pop("gait", None)
+    assert (gait is not None) == (case != "vision")  # the legged bodies report their gait, the vision body none
     assert summary == json.loads((GOLDEN / f"{case}.summary.json").read_text())

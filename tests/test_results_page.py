@@ -160,3 +160,58 @@ def test_a_physics_experiment_gets_its_metres_table_not_a_share_of_a_maximum(tmp
     lines = mod.experiment_section("mujoco_trot", mod._runs(tmp_path / "runs" / "mujoco_trot"), tmp_path, tmp_path)
     text = "\n".join(lines)
     assert "| 0 | 0.500 |" in text and "| 1 | 0.800 |" in text and "% of max" not in text
+
+
+def _gait(word: str, stroke: float) -> dict:
+    return {
+        "word": word,
+        "mean_stroke": stroke,
+        "strokes": {"left": 7, "right": 6},
+        "duty_factor": {"left": 0.42, "right": 0.408},
+        "phase_offset": 0.5,
+        "groups": [["left"], ["right"]],
+    }
+
+
+def test_a_legged_experiment_says_how_many_seeds_stride_and_the_median_runs_gait(tmp_path):
+    gaits = [_gait("shuffle", 1.04), _gait("stride", 31.25), _gait("stride", 40.0)]
+    for seed, (best, gait) in enumerate(zip([300.0, 400.0, 450.0], gaits, strict=True)):
+        d = tmp_path / "runs" / "biped_walk" / f"seed{seed}"
+        _run(d, seed, best, 454.0, 0.5)
+        summary = json.loads((d / "summary.json").read_text())
+        (d / "summary.json").write_text(json.dumps({**summary, "gait": gait}))
+    mod = _results_module()
+    lines = mod.experiment_section("biped_walk", mod._runs(tmp_path / "runs" / "biped_walk"), tmp_path, tmp_path)
+    line = next(x for x in lines if x.startswith("Gait: "))
+    assert line == (
+        "Gait: stride in 2 of 3 seeds (a mean stroke below 5 positions is a shuffle); mean stroke 31.2 (1.0-40.0) "
+        "positions. Median run (seed 1): stride, mean stroke 31.25 positions, duty factor left/right 0.42/0.41, "
+        "phase offset 0.50."
+    )
+
+
+def test_an_old_summary_without_gait_gets_it_from_its_network_file(tmp_path, monkeypatch):
+    from omegaconf import OmegaConf
+
+    from tests.conftest import tiny_config
+    from torchgrow.bodies import LeggedBody
+    from torchgrow.bodies.gait import gait_metrics
+    from torchgrow.run import grow
+
+    def report(self, positions, extras):  # as LeggedBody reports it (1 DOF)
+        return gait_metrics(positions, legs=self.legs, groups=self.groups, contact=self.actuator.contact)
+
+    monkeypatch.setattr(LeggedBody, "report", report)
+    run_dir = tmp_path / "runs" / "biped_walk" / "seed0"
+    summary = grow(OmegaConf.create(tiny_config(**{"growth.module_sizes": [2]})), run_dir)
+    recorded = summary.pop("gait")
+    (run_dir / "summary.json").write_text(json.dumps(summary))  # as a run written before the gait metrics
+    mod = _results_module()
+    run = mod._runs(run_dir.parent)[0]
+    assert mod.run_gait(run) == (recorded, True)
+    line = next(x for x in mod.stride_lines([run], run) if x.startswith("Gait: "))
+    assert f"mean stroke {recorded['mean_stroke']:g} positions" in line
+    assert line.endswith("Recomputed from the network files of seeds 0 (summaries without `gait`).")
+    assert mod.run_gait({**run, "gait": {"word": "stride"}}) == ({"word": "stride"}, False)
+    (run_dir / "network.json").unlink()
+    assert mod.run_gait(run) == (None, False) and mod.stride_lines([run], run) == []

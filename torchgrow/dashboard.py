@@ -6,7 +6,10 @@ Against the generation (the run's global generation counter):
 Against the module (its number, from 1):
 ``fitness/module_best``, ``network/neurons``, ``network/connections``,
 ``module/size``, ``module/generations``, ``module/evaluations``, ``module/wall_s``,
-``module/kept`` and ``perf/module_evals_per_s``.
+``module/kept`` and ``perf/module_evals_per_s``; where the body's report of the
+best network (``Body.report``, given as ``gait``) has them, ``gait/mean_stroke``
+(its mean stroke length, stride or shuffle: ``torchgrow.bodies.gait``) and
+``gait/duty_factor`` (the mean over the legs).
 
 Images, one per module: ``legs/best`` (the leg trace of the best network, drawn
 like Figs. 6-3 to 6-10; the caller draws it, it needs a simulation),
@@ -96,6 +99,21 @@ def key_hparams(config: dict[str, Any], extra: Sequence[str] = ()) -> dict[str, 
     return {k: flat[k] for k in keys if k in flat}
 
 
+def gait_scalars(gait: dict[str, Any]) -> dict[str, float]:
+    """``gait/mean_stroke`` and ``gait/duty_factor`` (mean over the legs) of a body's report, where it has them.
+
+    The report is ``Body.report``'s of the best candidate; a legged body's holds
+    the stroke lengths and duty factors of ``torchgrow.bodies.gait`` (5.4, 6.2).
+    """
+    out: dict[str, float] = {}
+    if isinstance(gait.get("mean_stroke"), (int, float)):
+        out["gait/mean_stroke"] = float(gait["mean_stroke"])
+    duty = gait.get("duty_factor")
+    if isinstance(duty, dict) and duty:
+        out["gait/duty_factor"] = float(np.mean([float(v) for v in duty.values()]))
+    return out
+
+
 class Dashboard:
     """Writes a run's TensorBoard events: the thesis' figures as a live dashboard (6.2-6.5).
 
@@ -129,13 +147,20 @@ class Dashboard:
         self.writer.add_scalar("perf/evals_per_s", evals_per_s, step)
 
     def module(
-        self, record: ModuleRecord, network: ModularNetwork, figure: Figure | None = None, *, film: Path | None = None
+        self,
+        record: ModuleRecord,
+        network: ModularNetwork,
+        figure: Figure | None = None,
+        *,
+        film: Path | None = None,
+        gait: dict[str, Any] | None = None,
     ) -> None:
         """Log a finished module against its number: scalars, the leg trace ``figure``, fitness and graph (6.2).
 
         ``figure`` (the caller's leg trace of the best network) is logged as
         ``legs/best`` and closed; ``film`` (a physics body's filmstrip PNG) as
         ``film/best`` beside it; the fitness-per-module and graph images are drawn here.
+        ``gait`` (the body's report of the best network) adds ``gait_scalars``.
         """
         step = record.index
         self.records.append(record)
@@ -149,6 +174,7 @@ class Dashboard:
             "module/wall_s": record.wall_s,
             "module/kept": float(record.kept),
             "perf/module_evals_per_s": record.evaluations / max(record.wall_s, 1e-9),
+            **gait_scalars(gait or {}),
         }
         for tag, value in scalars.items():
             self.writer.add_scalar(tag, value, step)

@@ -22,6 +22,23 @@ from torchgrow.network import ModularNetwork  # noqa: E402
 LEG_NAMES = {2: ("left leg", "right leg"), 4: ("front left", "front right", "rear left", "rear right")}
 
 
+ZOOM = 40
+"""Steps shown in a leg trace's zoom panel: enough to see a one-position alternation (issue 15)."""
+
+_STYLES = ("-", "--", ":", "-.")
+
+
+def _leg_styles(joints: int, groups: Sequence[Sequence[int]] | None) -> list[tuple[str, str]]:
+    """(colour, line style) per leg: one colour per gait group, the legs of a group told apart by line style."""
+    if not groups:
+        return [(f"C{j}", "-") for j in range(joints)]
+    styles = [(f"C{joints + j}", "-") for j in range(joints)]  # a leg of no group: a colour of its own
+    for k, members in enumerate(groups):
+        for i, j in enumerate(members):
+            styles[j] = (f"C{k}", _STYLES[i % len(_STYLES)])
+    return styles
+
+
 def leg_trace_figure(
     positions: torch.Tensor,
     *,
@@ -29,40 +46,85 @@ def leg_trace_figure(
     full_range: int | None = None,
     title: str = "",
     labels: Sequence[str] | None = None,
+    groups: Sequence[Sequence[int]] | None = None,
+    group_names: Sequence[str] | None = None,
+    zoom: int | None = ZOOM,
 ) -> Figure:
-    """Leg position against time step, one line per leg, ground-contact band shaded.
+    """Leg position against time step, one line per leg, ground-contact band shaded (Figs. 6-3 to 6-18, 5.4).
 
     ``positions`` is (T, J) for one network; position 0 is fully forward.
+    ``groups`` (lists of leg indices) colours the legs by gait group, the legs
+    of a group in one colour with their own line styles, and ``group_names``
+    name them in the legend's title.  ``zoom`` steps (default 40) of the end of
+    the trace are drawn again in a panel beside it, scaled to their own range,
+    so that a one-position alternation shows; None or a trace no longer than
+    ``zoom`` draws none.  The main axes are ``fig.axes[0]``, the zoom ``fig.axes[1]``.
     """
     pos = positions.detach().cpu().float()
     steps, joints = pos.shape
     labels = list(labels or LEG_NAMES.get(joints, [f"leg {j + 1}" for j in range(joints)]))
-    fig, ax = plt.subplots(figsize=(8, 3.2), dpi=100)
+    styles = _leg_styles(joints, groups)
+    zoomed = zoom is not None and 0 < zoom < steps
+    if zoomed:
+        fig, (ax, inset) = plt.subplots(1, 2, figsize=(10.5, 3.2), dpi=100, width_ratios=(3, 1))
+    else:
+        fig, ax = plt.subplots(figsize=(8, 3.2), dpi=100)
     if contact is not None:
         ax.axhspan(contact[0], contact[1], color="tab:green", alpha=0.12, label="ground contact")
     t = torch.arange(1, steps + 1)
     for j in range(joints):
-        ax.plot(t, pos[:, j], lw=1.2, label=labels[j])
+        colour, style = styles[j]
+        ax.plot(t, pos[:, j], lw=1.2, color=colour, ls=style, label=labels[j])
     ax.set_xlabel("time step")
     ax.set_ylabel("leg position")
     if full_range is not None:
         ax.set_ylim(-2, full_range + 2)
     ax.set_xlim(0, steps)
     ax.set_title(title, fontsize=10)
-    ax.legend(loc="upper right", fontsize=8, ncol=joints + 1)
+    legend_title = "gait groups: " + " | ".join(group_names) if group_names else None
+    ax.legend(loc="upper right", fontsize=8, ncol=joints + 1, title=legend_title, title_fontsize=8)
+    if zoomed:
+        first = steps - zoom
+        window = pos[first:]
+        lo, hi = float(window.min()), float(window.max())
+        if contact is not None:
+            inset.axhspan(contact[0], contact[1], color="tab:green", alpha=0.12)
+        for j in range(joints):
+            colour, style = styles[j]
+            inset.step(t[first:], window[:, j], where="post", lw=1.2, color=colour, ls=style)
+        inset.set_xlim(first + 1, steps)
+        inset.set_ylim(lo - 1.5, hi + 1.5)
+        inset.yaxis.set_major_locator(MaxNLocator(integer=True))
+        inset.set_title(f"zoom: steps {first + 1}-{steps}", fontsize=9)
+        inset.set_xlabel("time step")
+        ax.axvspan(first + 1, steps, color="grey", alpha=0.15, lw=0)
     fig.tight_layout()
     return fig
 
 
 def body_legs_figure(body: Body, positions: torch.Tensor, *, title: str = "") -> Figure:
-    """The body's own figure of one candidate (``Body.figure``), or ``leg_trace_figure`` with its band (5.4)."""
+    """The body's own figure of one candidate (``Body.figure``), or ``leg_trace_figure`` with its band (5.4).
+
+    The traces are named by the body's legs and coloured by its gait groups (``Body.groups``).
+    """
     own = body.figure(positions, title=title)
     if own is not None:
         return own
-    legs = body.legs
-    labels = [f"{leg} leg" for leg in legs] if len(legs) == positions.shape[-1] else None
+    legs = list(body.legs)
+    named = len(legs) == positions.shape[-1]
+    labels = [f"{leg} leg" for leg in legs] if named else None
+    groups, names = None, None
+    if named and body.groups and all(leg in legs for group in body.groups for leg in group):
+        groups = [[legs.index(leg) for leg in group] for group in body.groups]
+        names = ["+".join(group) for group in body.groups]
     return leg_trace_figure(
-        positions, contact=body.leg_range(), full_range=body.full_range(), title=title, labels=labels
+        positions,
+        contact=body.leg_range(),
+        full_range=body.full_range(),
+        title=title,
+        labels=labels,
+        groups=groups,
+        group_names=names,
     )
 
 

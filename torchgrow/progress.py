@@ -14,7 +14,7 @@ summary line is printed, exactly one per module::
 from __future__ import annotations
 
 import sys
-from typing import TextIO
+from typing import Any, TextIO
 
 from tqdm import tqdm
 
@@ -33,6 +33,29 @@ def module_line(record: ModuleRecord, max_fitness: float | None) -> str:
         f"module {record.index}: {record.size} neurons, best {of_max(record.best_fitness, max_fitness)}, "
         f"{record.generations} generations, {record.wall_s:.1f} s{note}"
     )
+
+
+def gait_line(gait: dict[str, Any]) -> str:
+    """The one-line ``gait:`` summary of a body's report (``Body.report``) of the best candidate.
+
+    A step-counting legged body's report (``torchgrow.bodies.gait``: stride or
+    shuffle, 5.4, 6.2, 6.3) and a physics body's (speed, power strokes, flip)
+    are told apart by their keys; any other report is listed as it is.
+    """
+    if "word" in gait:
+        strokes = ", ".join(f"{leg} {n}" for leg, n in gait["strokes"].items())
+        duty = "/".join(f"{d:.2f}" for d in gait["duty_factor"].values())
+        offset = gait.get("phase_offset")
+        phase = "no phase offset" if offset is None else f"phase offset {offset:.2f}"
+        stroke = f"mean stroke {gait['mean_stroke']:g} positions"
+        return f"gait: {gait['word']}, {stroke}, strokes {strokes}, duty {duty}, {phase}"
+    if "speed_m_s" in gait:
+        strokes = ", ".join(f"{leg} {n}" for leg, n in gait["strokes"].items())
+        return (
+            f"gait: {gait['speed_m_s']:.3f} m/s, power strokes {strokes}, "
+            f"{'strides' if gait['strides'] else 'does not stride'}{', flipped' if gait['flipped'] else ''}"
+        )
+    return "gait: " + ", ".join(f"{key} {value}" for key, value in gait.items())
 
 
 class Progress:

@@ -29,12 +29,17 @@ from torchgrow.growth import GrowthResult, GrowthState, ModuleRecord, grow_netwo
 from torchgrow.io import network_to_json
 from torchgrow.network import ModularNetwork
 from torchgrow.neurons import FIRING_LEVEL
-from torchgrow.progress import Progress, of_max
+from torchgrow.progress import Progress, gait_line, of_max
 
 
 def _legs(settings: Settings, network: ModularNetwork, title: str):
     sim = simulate_network(network, settings.body, device=settings.device)
     return sim, body_legs_figure(settings.body, sim.positions[:, 0], title=title)
+
+
+def _report(body: Any, sim: Any) -> dict[str, Any]:
+    """The body's measurements of the simulated best candidate (``Body.report``): its gait, or {}."""
+    return body.report(sim.positions[:, 0], {k: v[:1] for k, v in sim.extras.items()})
 
 
 class Film:
@@ -125,7 +130,7 @@ def grow(cfg: DictConfig | dict, run_dir: str | Path | None = None, *, stream: T
         title = f"{len(network.growth_modules)} modules, {_plan(network.module_sizes)}"
         sim, fig = _legs(stage, network, title)
         strip = film.shoot(stage.body, network, sim, f"film/module_{record.index:02d}", f"after module {record.index}")
-        dash.module(record, network, fig, film=strip)
+        dash.module(record, network, fig, film=strip, gait=_report(stage.body, sim))
         progress.module_end(record)
 
     def on_module_start(index: int, size: int, generations: int, stage: int) -> None:
@@ -233,8 +238,8 @@ def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO
         "parts": parts,
         "stages": [{k: v for k, v in asdict(st).items() if k != "wall_s"} for st in result.stages],
     }
-    gait = body.report(sim.positions[:, 0], {k: v[:1] for k, v in sim.extras.items()})
-    if gait:  # a physics body's distance, speed, flip and hip sweeps
+    gait = _report(body, sim)
+    if gait:  # a legged body's strokes (stride or shuffle); a physics body's distance, speed, flip and hip sweeps
         summary["gait"] = gait
     atomic_write_text(run_dir / "summary.json", json.dumps(summary, indent=1) + "\n")
     if not settings.quiet:
@@ -245,13 +250,7 @@ def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO
             flush=True,
         )
         if gait:
-            strokes = ", ".join(f"{leg} {n}" for leg, n in gait["strokes"].items())
-            print(
-                f"gait: {gait['speed_m_s']:.3f} m/s, power strokes {strokes}, "
-                f"{'strides' if gait['strides'] else 'does not stride'}{', flipped' if gait['flipped'] else ''}",
-                file=out,
-                flush=True,
-            )
+            print(gait_line(gait), file=out, flush=True)
         print(f"run dir: {run_dir.resolve()}", file=out, flush=True)
     return summary
 

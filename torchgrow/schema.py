@@ -39,6 +39,8 @@ class LeggedSchema:
     steps: int = 500
     max_fitness: Optional[float] = None  # noqa: UP045
     lift_pulse: int = 1
+    knee_reset: Optional[int] = None  # noqa: UP045 -- null: off (the thesis' rule of 5.4)
+    swing: str = "off"
 
 
 @dataclass

@@ -14,3 +14,6 @@ range: 1
 dof: 1
 steps: 500
 lift_pulse: 1     # dof 2: a +1 pulse lifts the foot, a zero pulse rests it (7.3); 0: the other way round
+knee_reset: null  # stride rule (6.2, Fig. 6-1): a stroke counts only after the hip reached this position
+                  # or further forward since its last forward move from behind it; null: off (thesis 5.4)
+swing: "off"      # dof 2: full = a foot lifted to swing counts strokes only after reaching the contact point

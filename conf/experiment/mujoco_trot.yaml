@@ -6,6 +6,9 @@
 # (the first module through fixed connections, later ones where the ES wires them).
 # Open loop, the same search stalled at a single lunge (0.2 m, seed 0); with the hip
 # angles one module of 4 found a wave gait of full strides (0.58 m in 60 generations).
+# Restarts (growth.restarts=2): a module that stalls for 10 generations starts afresh
+# from a new random population, up to twice, and keeps its best. Without them one leg
+# parked in every seed (0.48-0.90 m); with them seed 0 walked on all four (1.16 m).
 # Fitness: metres forward in 5 s. Measured in docs/physics.md.
 defaults:
   - override /body: mujoco_quadruped
@@ -15,4 +18,4 @@ defaults:
 
 body: {dof: 1, steps: 500, sensors: [hip]}
 growth: {module_sizes: [4, 2, 2, 2], max_modules: 4, default_size: 2, generations: 40, patience: 2,
-         module_patience: 10, full_sensors: true, hear_sensors: true}
+         module_patience: 10, restarts: 2, full_sensors: true, hear_sensors: true}

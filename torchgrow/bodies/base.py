@@ -88,6 +88,8 @@ class Body(ABC):
     parts: tuple[str, ...] = ()
     stepwise: bool = False
     legs: tuple[str, ...] = ()
+    groups: tuple[tuple[str, ...], ...] = ()
+    """The gait groups, legs that move in phase (5.4, 6.3): the leg traces' colours; none by default."""
     lift_pulse: int = 1
     """Bodies whose legs have a lift joint: the output level that lifts a foot (1 fired, 0 silent, 7.3)."""
     seconds_per_step: float | None = None

@@ -2,11 +2,12 @@
 
 The thesis' "Simulate Network": load a saved network, run it on the body it was
 grown for (the body recorded in the file, changed by ``KEY=VALUE`` overrides
-such as ``body.actuator=50`` or ``steps=1000``), print the fitness and write
-the figures of the simulation: the leg trace for a legged body, and for a
-physics body its gait measurements and a filmstrip PNG and GIF
-(``<name>_film.png``, ``.gif``; ``--no-film`` skips them, and a machine
-without OpenGL prints the one-line reason instead).
+such as ``body.actuator=50`` or ``steps=1000``), print the fitness and the
+body's gait measurements (``Body.report``, one ``gait:`` line: a legged body's
+strokes, stride or shuffle; a physics body's speed and power strokes) and write
+the figures of the simulation: the leg trace, and for a physics body a
+filmstrip PNG and GIF (``<name>_film.png``, ``.gif``; ``--no-film`` skips
+them, and a machine without OpenGL prints the one-line reason instead).
 
 The leg trace is written to ``--out`` or, by default, beside the network file
 as ``<name>_legs.png``; an existing file is never overwritten (the default
@@ -32,7 +33,7 @@ from torchgrow.engine import Simulation, simulate_network
 from torchgrow.figures import body_legs_figure, save_figure
 from torchgrow.io import NetworkFileError, load_network
 from torchgrow.neurons import FIRING_LEVEL
-from torchgrow.progress import of_max
+from torchgrow.progress import gait_line, of_max
 
 
 class UsageError(ValueError):
@@ -168,7 +169,7 @@ def run(argv: list[str] | None = None, *, stream: TextIO | None = None) -> int:
         print("warning: the fitness differs from the one the file records for this body", file=sys.stderr)
     gait = body.report(sim.positions[:, 0], {k: v[:1] for k, v in sim.extras.items()})
     if gait:
-        print(f"gait: {gait}", file=out)
+        print(gait_line(gait), file=out)
     for name, fig in figures.items():
         print(f"{name}: {save_figure(fig, targets[name])}", file=out)
     if body.stepwise and not args.no_film:  # a physics body: its filmstrip and GIF, rendered again

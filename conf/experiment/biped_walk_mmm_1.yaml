@@ -1,0 +1,15 @@
+# @package _global_
+# Thesis 6.2, Figs. 6-1 to 6-3: the first CPG of the thesis. MMM neurons drive the
+# 50-position actuator (contact 10-40) modified by the knee-lock reset (Fig. 6-1): a leg's
+# stroke counts only after its hip came forward to position 5 since its last stroke.
+# Every module fully connected (6.2: "All the modules were fully connected"), a first
+# module of 2 neurons (one per actuator), then modules of 1 neuron.
+# Thesis: 341 after module 1, 373 after module 3, 377 with six modules (max 430).
+defaults:
+  - override /body: biped
+  - override /neuron: mmm
+  - override /placement: free
+
+body: {actuator: 50, range: 1, dof: 1, knee_reset: 5}
+growth: {module_sizes: [2, 1, 1, 1, 1, 1], default_size: 1}
+es: {status_init_p: 1.0, status_flip_p: 0.0}

@@ -1,0 +1,12 @@
+# @package _global_
+# Thesis 6.2, Fig. 6-4: as biped_walk_mmm_1 (MMM neurons, 50 positions, knee-lock reset
+# at 5, every module fully connected), but every module has 2 neurons.
+# Thesis: 358 after module 1, 389 after module 2, then +5 and +2: 396 at most (max 430).
+defaults:
+  - override /body: biped
+  - override /neuron: mmm
+  - override /placement: free
+
+body: {actuator: 50, range: 1, dof: 1, knee_reset: 5}
+growth: {module_sizes: [2, 2, 2, 2, 2, 2], default_size: 2}
+es: {status_init_p: 1.0, status_flip_p: 0.0}

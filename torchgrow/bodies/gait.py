@@ -1,0 +1,142 @@
+"""Gait metrics of one candidate's hip trace on a step-counting legged body: stride or shuffle (thesis 5.4, 6.2, 6.3).
+
+The hip of a leg moves one position a step over 0 (fully forward) .. N (fully
+back), and its foot pushes only inside the contact band ``lo``-``hi`` (5.4).
+The thesis' walks are full strides, the legs swinging "between position 5 and
+40, out of phase" (6.2, Fig. 6-3); a trace that scores by stepping one position
+to and fro at the band's edge is a *shuffle*.  The metrics here tell them apart.
+
+``positions`` (T, legs) is the hip position after each step; before the first
+step every hip is at 0.  Step t moves a leg *back* when its position rises by
+one (from ``p = positions[t - 1]`` to ``p + 1``), and that move is *inside the
+band* when ``lo <= p`` and ``p + 1 <= hi``.  With 2 DOF ``down`` (T, legs) bool
+says the foot is on the ground on step t; only back moves with the foot down
+count below (a back move with the foot up is no move of a stroke).
+
+* A *stroke* of a leg is a maximal run of consecutive steps each moving it back
+  inside the band (foot down with 2 DOF): a power stroke; its length is the
+  number of moves in the run (the positions travelled on the ground).  Moves
+  behind or in front of the band make no stroke: a leg swinging 0 <-> 11 with the
+  band from 10 makes strokes of 1, a shuffle.
+* ``strokes``: each leg's number of strokes; ``mean_stroke``: the mean stroke
+  length over all legs' strokes, 0.0 without any (2 decimals).
+* ``duty_factor``: each leg's share of the T steps in stance, moving back inside
+  the band (foot down with 2 DOF), 3 decimals.
+* ``phase_offset``: with two gait groups, how far group 2 lags group 1, in
+  cycles in [0, 1) (0.5 is anti-phase, 6.2's walk and 6.3's trot).  Each
+  group's mean hip trace is taken as its moves (the change on each step, from 0
+  before the first) less their mean, x1 and x2.  The period P is the first lag
+  2 <= L <= T // 2 at which the autocorrelation of x1 (the mean of
+  ``x1[t] * x1[t + L]`` over the overlap) is positive, higher than at L - 1 and
+  not lower than at L + 1; the lag l in [0, P) maximises the cross-correlation
+  (the mean of ``x1[t] * x2[t + l]``; the first maximum on ties); the offset is
+  l / P (3 decimals).  None with other than two groups or when no period is
+  found (a constant trace, fewer than two cycles).  Moves, not positions: the
+  autocorrelation of a stride's triangle wave peaks flatly, and the ends of the
+  trace shift that peak by a step, while its moves (a square wave) peak sharply.
+* ``word``: ``"stride"`` when ``mean_stroke >= STRIDE`` (5 positions), else
+  ``"shuffle"``.
+* ``groups``: the gait groups, lists of leg names, for the record.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+import torch
+
+STRIDE = 5
+"""The shortest mean stroke, in positions, of a gait called a stride (below it: a shuffle)."""
+
+
+def _array(values: torch.Tensor | np.ndarray, dtype: type) -> np.ndarray:
+    if isinstance(values, torch.Tensor):
+        values = values.detach().cpu().numpy()
+    return np.asarray(values).astype(dtype)
+
+
+def _runs(flags: np.ndarray) -> list[tuple[int, int]]:
+    """The maximal runs of True in the 1-D ``flags``, as (start, end) with ``end`` exclusive."""
+    edges = np.diff(np.concatenate(([0], flags.astype(np.int8), [0])))
+    return list(zip(np.flatnonzero(edges == 1).tolist(), np.flatnonzero(edges == -1).tolist(), strict=True))
+
+
+def leg_strokes(inside: np.ndarray) -> list[int]:
+    """The lengths of one leg's strokes: the runs of its back moves ``inside`` (T,) the band (5.4)."""
+    return [end - start for start, end in _runs(inside)]
+
+
+def _period(x: np.ndarray) -> int | None:
+    """The first positive local maximum of the autocorrelation of ``x`` at lags 2 .. len(x) // 2, or None."""
+    top = len(x) // 2
+    if top < 2:
+        return None
+    r = np.array([float(np.mean(x[: len(x) - lag] * x[lag:])) for lag in range(top + 2)])
+    for lag in range(2, top + 1):
+        if r[lag] > 1e-12 and r[lag] > r[lag - 1] + 1e-12 and r[lag] >= r[lag + 1] - 1e-12:
+            return lag
+    return None
+
+
+def phase_offset(first: np.ndarray, second: np.ndarray) -> float | None:
+    """How far the hip trace ``second`` lags ``first``, in cycles in [0, 1), or None without a period (6.2, 6.3).
+
+    Both traces (T,) start from 0 before the first step; they are compared by
+    their moves (the position change on each step), less the mean move.
+    """
+    a, b = (np.diff(trace, prepend=0.0) for trace in (first, second))
+    a, b = a - a.mean(), b - b.mean()
+    period = _period(a)
+    if period is None:
+        return None
+    cross = [float(np.mean(a[: len(a) - lag] * b[lag:])) for lag in range(period)]
+    lag = int(np.argmax(np.round(cross, 12)))
+    return round(lag / period, 3) % 1.0
+
+
+def gait_metrics(
+    positions: torch.Tensor | np.ndarray,
+    *,
+    legs: Sequence[str],
+    groups: Sequence[Sequence[str]],
+    contact: tuple[int, int],
+    down: torch.Tensor | np.ndarray | None = None,
+) -> dict[str, Any]:
+    """Strokes, duty factors, the groups' phase offset and stride or shuffle of one hip trace (5.4, 6.2, 6.3).
+
+    ``positions`` (T, legs) is one candidate's hip position after each step (all
+    0 before the first); ``down`` (T, legs) bool, with 2 DOF, the foot on the
+    ground on each step.  The definitions are the module's.
+    """
+    pos = np.rint(_array(positions, np.float64)).astype(np.int64)
+    if pos.ndim != 2 or pos.shape[1] != len(legs):
+        raise ValueError(f"positions of shape {tuple(pos.shape)}: expected (steps, {len(legs)}) for legs {list(legs)}")
+    before = np.zeros_like(pos)  # the positions before each step: 0 before the first
+    before[1:] = pos[:-1]
+    back = pos - before == 1
+    if down is not None:
+        feet = _array(down, bool)
+        if feet.shape != pos.shape:
+            raise ValueError(f"down of shape {tuple(feet.shape)}: expected {tuple(pos.shape)}, as the positions")
+        back &= feet
+    lo, hi = contact
+    inside = back & (before >= lo) & (before + 1 <= hi)
+    lengths = [leg_strokes(inside[:, j]) for j in range(len(legs))]
+    flat = [n for leg in lengths for n in leg]
+    mean_stroke = round(float(np.mean(flat)), 2) if flat else 0.0
+    steps = max(len(pos), 1)
+    column = {leg: j for j, leg in enumerate(legs)}
+    offset = None
+    if len(groups) == 2 and len(pos):
+        traces = [pos[:, [column[leg] for leg in group]].mean(1) for group in groups]
+        offset = phase_offset(traces[0], traces[1])
+    return {
+        "word": "stride" if mean_stroke >= STRIDE else "shuffle",
+        "mean_stroke": mean_stroke,
+        "strokes": {leg: len(n) for leg, n in zip(legs, lengths, strict=True)},
+        "duty_factor": {leg: round(int(inside[:, j].sum()) / steps, 3) for j, leg in enumerate(legs)},
+        "phase_offset": offset,
+        "groups": [list(group) for group in groups],
+    }
