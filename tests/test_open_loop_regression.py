@@ -20,10 +20,22 @@ GOLDEN = Path(__file__).parent / "golden" / "open_loop"
 CONF = Path(__file__).resolve().parents[1] / "conf"
 CASES = {
     "biped": ["growth.generations=4", "es.mu=10", "es.lam=60", "seed=3"],
-    "trot": ["+experiment=quadruped_trot", "growth.generations=3", "es.mu=8", "es.lam=40", "seed=1",
-             "growth.max_modules=2"],
-    "vision": ["+experiment=vision_3x3", "growth.generations=3", "es.mu=8", "es.lam=40", "seed=2",
-               "growth.max_modules=2"],
+    "trot": [
+        "+experiment=quadruped_trot",
+        "growth.generations=3",
+        "es.mu=8",
+        "es.lam=40",
+        "seed=1",
+        "growth.max_modules=2",
+    ],
+    "vision": [
+        "+experiment=vision_3x3",
+        "growth.generations=3",
+        "es.mu=8",
+        "es.lam=40",
+        "seed=2",
+        "growth.max_modules=2",
+    ],
 }
 
 

@@ -65,8 +65,9 @@ def test_the_2dof_stage_keeps_the_stage_1_modules_bit_identical_and_wires_the_li
 
     def on_module(record, network):
         if record.stage == 0:
-            snaps.update({i: {k: v.clone() for k, v in m.state_dict().items()} for i, m in
-                          enumerate(network.growth_modules)})
+            snaps.update(
+                {i: {k: v.clone() for k, v in m.state_dict().items()} for i, m in enumerate(network.growth_modules)}
+            )
 
     result = grow_network(settings, on_module=on_module)
     first = len(snaps)
@@ -82,10 +83,23 @@ def test_the_2dof_stage_keeps_the_stage_1_modules_bit_identical_and_wires_the_li
 
 def test_cli_physics_run_writes_gait_and_filmstrips_or_says_why_not(tmp_path):
     run = tmp_path / "run"
-    args = ["+experiment=mujoco_trot", "es.mu=4", "es.lam=8", "body.steps=40", "growth.generations=1",
-            "growth.max_modules=1", "body.threads=1", f"hydra.run.dir={run}"]
-    proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "grow.py"), *args], capture_output=True,
-                          text=True, cwd=ROOT, timeout=300)
+    args = [
+        "+experiment=mujoco_trot",
+        "es.mu=4",
+        "es.lam=8",
+        "body.steps=40",
+        "growth.generations=1",
+        "growth.max_modules=1",
+        "body.threads=1",
+        f"hydra.run.dir={run}",
+    ]
+    proc = subprocess.run(
+        [sys.executable, str(ROOT / "scripts" / "grow.py"), *args],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=300,
+    )
     assert proc.returncode == 0, proc.stderr
     assert "no known maximum" in proc.stdout and " m with " in proc.stdout and "gait: " in proc.stdout
     summary = json.loads((run / "summary.json").read_text())
@@ -98,8 +112,13 @@ def test_cli_physics_run_writes_gait_and_filmstrips_or_says_why_not(tmp_path):
         assert (run / "film.png").stat().st_size > 0 and (run / "film" / "module_01.gif").stat().st_size > 0
     else:
         assert f"no filmstrip: {reason}" in proc.stdout and not (run / "film.png").exists()
-    sim = subprocess.run([sys.executable, str(ROOT / "scripts" / "simulate.py"), str(run / "network.json")],
-                         capture_output=True, text=True, cwd=ROOT, timeout=300)
+    sim = subprocess.run(
+        [sys.executable, str(ROOT / "scripts" / "simulate.py"), str(run / "network.json")],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=300,
+    )
     assert sim.returncode == 0, sim.stderr
     assert f"fitness: {summary['best_fitness']:g} m" in sim.stdout and "gait: " in sim.stdout
     assert ("film: " in sim.stdout) == (reason is None)
@@ -120,16 +139,27 @@ def test_a_killed_physics_run_resumed_gives_the_same_bytes(tmp_path):
     import os
     import signal
 
-    args = ["+experiment=mujoco_trot", "es.mu=4", "es.lam=8", "body.steps=40", "growth.generations=3",
-            "growth.max_modules=2", "checkpoint.every=1", "quiet=true", "film=false"]
+    args = [
+        "+experiment=mujoco_trot",
+        "es.mu=4",
+        "es.lam=8",
+        "body.steps=40",
+        "growth.generations=3",
+        "growth.max_modules=2",
+        "checkpoint.every=1",
+        "quiet=true",
+        "film=false",
+    ]
     grow_py = [sys.executable, str(ROOT / "scripts" / "grow.py")]
     whole, killed = tmp_path / "whole", tmp_path / "killed"
-    proc = subprocess.run([*grow_py, *args, f"hydra.run.dir={whole}"], capture_output=True, text=True, cwd=ROOT,
-                          timeout=300)
+    proc = subprocess.run(
+        [*grow_py, *args, f"hydra.run.dir={whole}"], capture_output=True, text=True, cwd=ROOT, timeout=300
+    )
     assert proc.returncode == 0, proc.stderr
     env = {**os.environ, "TORCHGROW_FAULT": "checkpoint:4"}
-    proc = subprocess.run([*grow_py, *args, f"hydra.run.dir={killed}"], capture_output=True, text=True, cwd=ROOT,
-                          timeout=300, env=env)
+    proc = subprocess.run(
+        [*grow_py, *args, f"hydra.run.dir={killed}"], capture_output=True, text=True, cwd=ROOT, timeout=300, env=env
+    )
     assert proc.returncode == -signal.SIGKILL
     proc = subprocess.run([*grow_py, f"resume={killed}"], capture_output=True, text=True, cwd=ROOT, timeout=300)
     assert proc.returncode == 0, proc.stderr

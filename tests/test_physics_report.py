@@ -18,8 +18,13 @@ def _summary(seed: int, best: float, stages: list[float] | None = None, strides:
         "evaluations": 11200,
         "wall_s": 120.0 + seed,
         "stages": [{"name": f"s{k}", "best_fitness": b} for k, b in enumerate(stages or [best])],
-        "gait": {"speed_m_s": best / 5, "flipped": seed == 1, "strokes": {"FL": 4, "FR": 3},
-                 "mean_stroke": 40.0, "strides": strides},
+        "gait": {
+            "speed_m_s": best / 5,
+            "flipped": seed == 1,
+            "strokes": {"FL": 4, "FR": 3},
+            "mean_stroke": 40.0,
+            "strides": strides,
+        },
     }
 
 
@@ -50,8 +55,14 @@ def test_the_block_is_replaced_in_place_and_can_be_read_back(tmp_path: Path) -> 
 def test_equal_evaluations_reads_each_method_at_growths_spend(tmp_path: Path) -> None:
     from torchgrow.physics_report import equal_evaluations
 
-    rows = ["method,seed,evaluations,best_fitness", "grow,0,100,0.2", "grow,0,200,0.4",
-            "cpg,0,150,0.3", "cpg,0,250,0.9", "fixed_es,0,300,1.0"]
+    rows = [
+        "method,seed,evaluations,best_fitness",
+        "grow,0,100,0.2",
+        "grow,0,200,0.4",
+        "cpg,0,150,0.3",
+        "cpg,0,250,0.9",
+        "fixed_es,0,300,1.0",
+    ]
     path = tmp_path / "curves.csv"
     path.write_text("\n".join(rows) + "\n")
     lines = equal_evaluations(path)

@@ -151,8 +151,15 @@ def test_a_physics_experiment_gets_its_metres_table_not_a_share_of_a_maximum(tmp
         d = tmp_path / "runs" / "mujoco_trot" / f"seed{seed}"
         d.mkdir(parents=True)
         summary = {
-            "seed": seed, "best_fitness": best, "max_fitness": None, "module_fitness": [best], "neurons": 4,
-            "generations": 40, "evaluations": 5760, "wall_s": 100.0, "stages": [{"name": "main", "best_fitness": best}],
+            "seed": seed,
+            "best_fitness": best,
+            "max_fitness": None,
+            "module_fitness": [best],
+            "neurons": 4,
+            "generations": 40,
+            "evaluations": 5760,
+            "wall_s": 100.0,
+            "stages": [{"name": "main", "best_fitness": best}],
             "gait": {"speed_m_s": best / 5, "flipped": False, "strokes": {"FL": 3}, "mean_stroke": 40, "strides": True},
         }
         (d / "summary.json").write_text(json.dumps(summary))

@@ -69,8 +69,11 @@ def run_table(experiment: str, runs: list[dict]) -> list[str]:
         f"{flips} flipped; wall time median {statistics.median(walls):.0f} s.",
     ]
     if staged:
-        gains = [r["stages"][-1]["best_fitness"] / r["stages"][0]["best_fitness"] - 1 for r in runs
-                 if r["stages"][0]["best_fitness"] > 0]
+        gains = [
+            r["stages"][-1]["best_fitness"] / r["stages"][0]["best_fitness"] - 1
+            for r in runs
+            if r["stages"][0]["best_fitness"] > 0
+        ]
         if gains:
             lines.append(
                 f"Last stage against the first: median {100 * statistics.median(gains):+.0f}% "
@@ -117,9 +120,7 @@ def equal_evaluations(curves_csv: Path, reference: str = "grow") -> list[str]:
                 at[m].append(b)
             cells.append("-" if b is None else f"{b:.3f}")
         lines.append(f"| {seed} | {evals:,} | " + " | ".join(cells) + " |")
-    lines.append(
-        "| median | | " + " | ".join(f"{statistics.median(v):.3f}" if v else "-" for v in at.values()) + " |"
-    )
+    lines.append("| median | | " + " | ".join(f"{statistics.median(v):.3f}" if v else "-" for v in at.values()) + " |")
     return lines
 
 

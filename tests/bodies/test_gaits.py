@@ -1,4 +1,4 @@
-"""Gaits, leg counts and the 2-DOF actuator (thesis 5.4, 6.3, 7.3, appendix C)."""
+"""Gaits, leg counts, the 2-DOF actuator and the stride rules (thesis 5.4, 6.2, 6.3, 7.3, appendix C)."""
 
 from __future__ import annotations
 
@@ -9,6 +9,7 @@ import torch
 
 from torchgrow.bodies import GAITS, LeggedBody, Quadruped, gait_max_fitness, make_body
 from torchgrow.bodies.legged import Actuator
+from torchgrow.bodies.stride import StrideRule
 
 
 def _tiny(body: LeggedBody, positions: int = 4, contact=(1, 3), steps: int = 5) -> LeggedBody:
@@ -134,3 +135,103 @@ def test_lift_pulse_zero_is_the_inverted_lift_command(body_name):
 def test_lift_pulse_must_be_zero_or_one():
     with pytest.raises(ValueError, match=r"lift_pulse=2: expected 1 \(a \+1 pulse lifts the foot"):
         make_body("quadruped", dof=2, lift_pulse=2)
+
+
+# The stride rules: the knee-lock reset of 6.2 (Fig. 6-1) and the 2-DOF swing of 5.4.
+
+
+def _fire(seq: str) -> torch.Tensor:
+    """One leg's commands, 'b' back (fires), 'f' forward, as (T, 1, 1)."""
+    return torch.tensor([c == "b" for c in seq]).view(-1, 1, 1)
+
+
+def test_knee_reset_counts_a_stroke_only_after_the_hip_reached_the_reset_point():
+    body = _tiny(make_body("biped", legs=["leg"], gait="hop", knee_reset=1), 6, (2, 5), 0)
+    # 0 -> 5: strokes at 2, 3, 4; forward to 4 (disarmed); back to 5 (a stroke at 4, not counted);
+    # forward to 1 (re-armed at the reset point); back 1 -> 3: a stroke at 2
+    seq = "bbbbb" + "f" + "b" + "ffff" + "bb"
+    body.steps = len(seq)
+    assert float(body.rollout(_fire(seq)).fitness[0]) == 4.0
+    thesis_rule = _tiny(make_body("biped", legs=["leg"], gait="hop"), 6, (2, 5), len(seq))
+    assert float(thesis_rule.rollout(_fire(seq)).fitness[0]) == 5.0  # the shuffle's stroke counts there
+
+
+def test_a_shuffle_in_the_band_scores_only_the_strokes_before_it():
+    body = _tiny(make_body("biped", legs=["leg"], gait="hop", knee_reset=1), 6, (2, 5), 0)
+    shuffle = "bbbb" + "fb" * 6  # into the band to 4, then a one-position alternation 3 <-> 4
+    body.steps = len(shuffle)
+    assert float(body.rollout(_fire(shuffle)).fitness[0]) == 2.0  # only the strokes at 2 and 3
+
+
+def test_armed_matches_its_recurrence():
+    rule = StrideRule(reset=2, keep_down=False)
+    gen = torch.Generator().manual_seed(0)
+    back = torch.rand(40, 3, generator=gen) < 0.6
+    pos = torch.zeros(41, 3)
+    for t in range(40):
+        pos[t + 1] = (pos[t] + torch.where(back[t], 1.0, -1.0)).clamp(0, 8)
+    armed = rule.armed(pos[:-1], pos[1:], back)
+    want = torch.ones(41, 3, dtype=torch.bool)
+    for t in range(40):
+        want[t + 1] = (pos[t + 1] <= 2) | (want[t] & back[t])
+    assert torch.equal(armed, want[:-1]) and not armed.all() and armed.any()
+
+
+@pytest.mark.parametrize("gait", ["walk", "jump"])
+def test_knee_reset_biped_maximum_matches_brute_force(gait):
+    body = _tiny(make_body("biped", gait=gait, knee_reset=1), 5, (2, 4), 9)
+    best = float(body.rollout(_all_sequences(2, 9)).fitness.max())
+    assert best == pytest.approx(body.max_fitness) and best > 0
+    assert body.max_fitness < _tiny(make_body("biped", gait=gait), 5, (2, 4), 9).max_fitness
+
+
+def test_knee_reset_trot_maximum_matches_brute_force():
+    body = _tiny(make_body("quadruped", knee_reset=0), 4, (1, 3), 5)
+    best = float(body.rollout(_all_sequences(4, 5)).fitness.max())
+    assert best == pytest.approx(body.max_fitness) and best > 0
+
+
+@pytest.mark.parametrize("reset", [None, 0])
+def test_swing_biped_maximum_matches_brute_force_over_hips_and_lifts(reset):
+    body = _tiny(make_body("biped", dof=2, swing="full", knee_reset=reset), 4, (1, 3), 5)
+    best = float(body.rollout(_all_sequences(4, 5)).fitness.max())
+    assert best == pytest.approx(body.max_fitness)
+
+
+def test_swing_rule_a_foot_put_down_early_drags_and_its_strokes_wait_for_the_contact_point():
+    body = _tiny(make_body("biped", legs=["leg"], gait="hop", dof=2, swing="full"), 6, (2, 5), 0)
+    # (hip back?, foot lifted?): back to 5 (strokes at 2, 3, 4), lift and swing to 4, put down and swing to 3
+    # (drags: -1), back 3 -> 4 foot down (not counted: the swing has not reached 2), forward to 2 lifted
+    # (reaches the contact point), back 2 -> 3 foot down (counted)
+    steps = [(1, 0)] * 5 + [(0, 1), (0, 0), (1, 0), (0, 1), (0, 1), (1, 0)]
+    body.steps = len(steps)
+    fire = torch.tensor(steps, dtype=torch.bool).unsqueeze(1)
+    assert float(body.rollout(fire).fitness[0]) == 3 - 1 + 1
+
+
+def test_thesis_50_position_biped_with_reset_5():
+    body = make_body("biped", actuator=50, knee_reset=5)
+    assert body.max_fitness == 417  # the thesis: "a maximum distance of 430" (6.2); docs/results.md says why
+    assert body.max_fitness == gait_max_fitness(50, 10, 40, 500, 2, StrideRule(5, False))
+
+
+def test_thesis_rule_bodies_keep_their_maxima_and_files():
+    assert make_body("biped").max_fitness == 454 and make_body("quadruped").max_fitness == pytest.approx(454 + 2 / 3)
+    assert "knee_reset" not in make_body("biped").describe() and "swing" not in make_body("biped").settings()
+    body = make_body("biped", knee_reset=18)
+    assert body.settings()["knee_reset"] == 18 and make_body("biped", **body.settings()).max_fitness == 347
+
+
+@pytest.mark.parametrize(
+    ("kw", "match"),
+    [
+        ({"knee_reset": 46}, r"knee_reset=46: expected a hip position from 0 to the forward contact point 45"),
+        ({"knee_reset": -1}, r"knee_reset=-1"),
+        ({"swing": "half"}, r"swing='half': expected 'off' or 'full'"),
+        ({"swing": "full"}, r"swing='full' needs dof=2"),
+        ({"dof": 2, "range": 2, "knee_reset": 18}, r"knee_reset=18 is the passive knee's rule \(dof 1\)"),
+    ],
+)
+def test_bad_stride_settings_name_the_value(kw, match):
+    with pytest.raises(ValueError, match=match):
+        make_body("biped", **kw)

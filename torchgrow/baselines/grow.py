@@ -9,7 +9,10 @@ next lambda children (checked after each generation, while the module has
 generations left and has not reached the maximum) or a new module's first
 mu + lambda genomes (checked when the module is announced, before any of it is
 evaluated).  With the default budget (the plan's own maximum,
-``Task.plan_budget``) the budget never cuts growth short.
+``Task.plan_budget``) the budget never cuts growth short, unless the plan
+restarts stalled modules (``growth.restarts``): a restart's fresh population is
+not in the plan's budget, so growth then spends what the peers spend and no more
+(the MuJoCo trot).
 
 Neurons and connections are those of the grown network; a run cut by the budget
 in the middle of a module counts that module's neurons (and its best genome's

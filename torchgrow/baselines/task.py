@@ -16,7 +16,9 @@ Two numbers derived from the growth plan tie the methods together:
   its generations (mu + lambda, then lambda per generation): 92,100 for the
   biped walk, 184,200 for the trot, 23,040 for the MuJoCo trot (mu 20,
   lambda 140, 40 generations); the default evaluation budget of every
-  method.  Growth may run out of it before its extra modules (``max_modules``).
+  method.  Growth may run out of it before its extra modules (``max_modules``)
+  or, when its plan restarts stalled modules (``growth.restarts``), before its
+  listed ones: every method gets the same evaluations.
 
 ``mujoco_trot`` is a physics body (``torchgrow.bodies.mujoco``): closed loop,
 fitness in metres forward, no known maximum (``max_fitness`` None), so its

@@ -15,10 +15,10 @@ from torchgrow.bodies.legged import (
     Biped,
     LeggedBody,
     Quadruped,
-    gait_max_fitness,
     walk_max_fitness,
 )
 from torchgrow.bodies.mujoco import MujocoBiped, MujocoQuadruped, PhysicsLegged
+from torchgrow.bodies.stride import StrideRule, gait_max_fitness
 from torchgrow.bodies.vision import PATTERNS, VisionBody
 
 BODIES: dict[str, Callable[..., Body]] = {
@@ -59,6 +59,7 @@ __all__ = [
     "Rollout",
     "VisionBody",
     "gait_max_fitness",
+    "StrideRule",
     "make_body",
     "walk_max_fitness",
 ]

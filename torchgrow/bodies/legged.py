@@ -46,6 +46,12 @@ is not moving: without that, one parked leg lets the other score alone, a
 degenerate one-legged optimum in which growth stalls.  The rule, like the
 thesis', scores a short shuffle inside the band as well as a full stride.
 
+Stride rules (``knee_reset``, ``swing``; ``torchgrow/bodies/stride.py``): the
+thesis' knee-lock reset of 6.2 and 2-DOF swing of 5.4 count a stroke only while
+its leg is armed, after a full swing forward, so a shuffle no longer scores.
+``sensors: [hip]`` closes the loop (``legged_episode.py``): the network hears
+its hip positions.  ``report`` gives the gait metrics of ``gait.py``.
+
 Theoretical maximum (``max_fitness``): exact dynamic programming over the hip
 positions of the gait's groups (legs of a group moving together, the lift joints
 set as each step needs); tests check it against brute-force enumeration over
@@ -60,16 +66,15 @@ every stroke: 272.  Gaits of more than two groups, or of unequal groups, need
 
 from __future__ import annotations
 
-import itertools
 from dataclasses import dataclass
-from functools import lru_cache
 from typing import Any
 
-import numpy as np
 import torch
 
 from torchgrow.bodies.base import Body, Rollout
 from torchgrow.bodies.gait import gait_metrics
+from torchgrow.bodies.legged_episode import SENSORS, LeggedEpisode
+from torchgrow.bodies.stride import StrideRule, gait_max_fitness, stride_rule
 
 
 @dataclass(frozen=True)
@@ -99,137 +104,6 @@ GAITS: dict[str, tuple[tuple[str, ...], ...]] = {
     "pronk": (("FL", "FR", "RL", "RR"),),
     "hop": (("leg",),),
 }
-
-
-@dataclass(frozen=True)
-class StrideRule:
-    """When a leg's strokes count: the knee-lock reset of 6.2 (Fig. 6-1) and the 2-DOF swing of 5.4.
-
-    ``reset`` is the re-arming point: a leg whose hip reaches it (or further
-    forward) is armed; ``keep_down`` says what keeps an armed leg armed while it
-    is behind that point: ``False`` (the passive knee, 1 DOF) only moving back,
-    so any forward move from behind the point disarms it (the knee unlocks);
-    ``True`` (the lift joint, 2 DOF) moving back or keeping the foot down, so a
-    forward move with the foot lifted disarms it.  A stroke counts only while
-    its leg is armed; legs start at 0, armed.
-    """
-
-    reset: int
-    keep_down: bool
-
-    def armed(self, before: torch.Tensor, after: torch.Tensor, keep: torch.Tensor) -> torch.Tensor:
-        """Whether each leg is armed before each step, (T, ...) bool, from its positions and keep flags.
-
-        ``before``/``after``: the hip position before and after each step (T, ...);
-        ``keep``: the step keeps an armed leg armed.  armed[0] is True and
-        armed[t + 1] = after[t] <= reset or (armed[t] and keep[t]), computed
-        without a time loop: a leg is armed when its last re-arming is later
-        than its last disarming (running maxima of their step indices).
-        """
-        steps = before.shape[0]
-        idx = torch.arange(steps + 1, device=before.device).view(-1, *([1] * (before.dim() - 1)))
-        rearm = torch.cat([torch.ones_like(before[:1], dtype=torch.bool), after <= self.reset])
-        disarm = torch.cat([torch.zeros_like(rearm[:1]), ~keep & ~rearm[1:]])
-        last_rearm = torch.where(rearm, idx, -1).cummax(0).values
-        last_disarm = torch.where(disarm, idx, -1).cummax(0).values
-        return (last_rearm > last_disarm)[:-1]
-
-
-@lru_cache(maxsize=64)
-def gait_max_fitness(
-    positions: int,
-    lo: int,
-    hi: int,
-    steps: int,
-    groups: int | tuple[int, ...],
-    rule: StrideRule | None = None,
-) -> float:
-    """Exact maximum distance of a gait by dynamic programming over its groups' hip positions (5.4, 6.2).
-
-    ``groups`` is the tuple of group sizes (1 or 2 groups of equal size; an int k
-    means k groups of one leg).  The state is each group's hip position (the
-    legs of a group moving together) and, under a stride ``rule``, whether the
-    group is armed; each step every group moves back or forward (with the
-    swing rule of 2 DOF, forward with the foot lifted or down, a foot down in
-    the band dragging) and scores as ``LeggedBody.rollout`` scores it.  The lift
-    joints are otherwise set as each step needs (down on a stroke, up on a
-    swing), so 2 DOF without the swing rule has the 1-DOF maximum.
-    """
-    sizes = (1,) * groups if isinstance(groups, int) else tuple(groups)
-    if len(sizes) not in (1, 2):
-        raise ValueError(f"the exact maximum is computed for gaits of 1 or 2 groups, got {len(sizes)}")
-    n = sum(sizes)
-    relations, per_group = max(n - 1, 1), n / len(sizes)
-    arms = 2 if rule is not None else 1
-    axes = [np.arange(positions + 1)] * len(sizes) + [np.arange(arms) == arms - 1] * len(sizes)
-    grids = np.meshgrid(*axes, indexing="ij")
-    pos, armed = grids[: len(sizes)], grids[len(sizes) :]
-    neg = -1e18
-    best = np.full(grids[0].shape, neg)
-    best[(0,) * len(sizes) + (arms - 1,) * len(sizes)] = 0.0
-    # per group: (moves back, foot down); the swing rule adds the forward move with the foot down
-    options = [(True, True), (False, False)] + ([(False, True)] if rule is not None and rule.keep_down else [])
-    moves = []
-    for choice in itertools.product(options, repeat=len(sizes)):
-        back = [b for b, _ in choice]
-        new = [np.clip(g + (1 if b else -1), 0, positions) for g, b in zip(pos, back, strict=True)]
-        push = [(g < positions) if b else np.zeros_like(g, bool) for g, b in zip(pos, back, strict=True)]
-        swing = [np.zeros_like(g, bool) if b else (g > 0) for g, b in zip(pos, back, strict=True)]
-        score = np.zeros(grids[0].shape)
-        for k, (g, b) in enumerate(zip(pos, back, strict=True)):
-            if not b:
-                continue
-            stroke = (g >= lo) & (g + 1 <= hi) & armed[k]
-            holds = (sizes[k] - 1) * push[k] + sum(sizes[j] * swing[j] for j in range(len(sizes)) if j != k)
-            if n == 1:
-                holds = np.ones_like(g)
-            score = score + sizes[k] * stroke * holds / (relations if n > 1 else 1)
-        for k, (g, (b, down)) in enumerate(zip(pos, choice, strict=True)):
-            if not b and down:  # the swing rule's foot put down early: each leg of the group drags
-                score = score - sizes[k] * ((g >= lo + 1) & (g <= hi))
-        if rule is None:
-            new_armed = list(armed)
-        else:
-            new_armed = [
-                (m <= rule.reset) | (a & (b or (rule.keep_down and down)))
-                for m, a, (b, down) in zip(new, armed, choice, strict=True)
-            ]
-        index = tuple(new) + tuple(a.astype(int) if arms > 1 else np.zeros_like(a, int) for a in new_armed)
-        moves.append((np.ravel_multi_index(index, best.shape).ravel(), (score / per_group).ravel()))
-    target = torch.from_numpy(np.concatenate([idx for idx, _ in moves]))
-    gains = torch.from_numpy(np.concatenate([score for _, score in moves]))
-    repeats = len(moves)
-    cur = torch.from_numpy(best.ravel())
-    for _ in range(steps):
-        cand = cur.repeat(repeats) + gains
-        cur = torch.full_like(cur, neg).scatter_reduce_(0, target, cand, reduce="amax")
-    return float(cur.max())
-
-
-def _stride_rule(actuator: Actuator, dof: int, knee_reset: int | None, swing: str) -> StrideRule | None:
-    """The stride rule a body's ``knee_reset`` and ``swing`` settings ask for, checked (5.4, 6.2)."""
-    lo, _ = actuator.contact
-    if swing not in ("off", "full"):
-        raise ValueError(
-            f"swing={swing!r}: expected 'off' or 'full' (2 DOF: a lifted foot swings to the contact point)"
-        )
-    if knee_reset is not None and not (isinstance(knee_reset, int) and 0 <= knee_reset <= lo):
-        raise ValueError(
-            f"knee_reset={knee_reset!r}: expected a hip position from 0 to the forward contact point {lo} "
-            f"(the thesis' 5 of the 50-position actuator), or null for off"
-        )
-    if swing == "full":
-        if dof != 2:
-            raise ValueError(f"swing='full' needs dof=2 (a lift joint to swing the foot on), got dof={dof}")
-        return StrideRule(reset=lo if knee_reset is None else knee_reset, keep_down=True)
-    if knee_reset is None:
-        return None
-    if dof != 1:
-        raise ValueError(
-            f"knee_reset={knee_reset} is the passive knee's rule (dof 1); with dof={dof} set swing='full' "
-            "(knee_reset then moves the point the lifted foot must reach)"
-        )
-    return StrideRule(reset=knee_reset, keep_down=False)
 
 
 def walk_max_fitness(positions: int, lo: int, hi: int, steps: int) -> int:
@@ -263,6 +137,7 @@ class LeggedBody(Body):
         lift_pulse: int = 1,
         knee_reset: int | None = None,
         swing: str = "off",
+        sensors: list[str] | tuple[str, ...] = (),
     ) -> None:
         if isinstance(legs, int):
             if legs not in LEGS:
@@ -298,11 +173,16 @@ class LeggedBody(Body):
             )
         self.lift_pulse = int(lift_pulse)
         self.actuator = ACTUATORS[(actuator, range)]
-        _stride_rule(self.actuator, dof, knee_reset, swing)
+        stride_rule(self.actuator.contact[0], dof, knee_reset, swing)
         self.knee_reset, self.swing = knee_reset, swing
+        sensors = tuple(str(x) for x in sensors)
+        if any(x not in SENSORS for x in sensors) or len(set(sensors)) != len(sensors):
+            raise ValueError(f"sensors={list(sensors)}: expected distinct names from {', '.join(SENSORS)}, or none")
+        self.sensors = sensors
         self.actuator_name, self.range, self.dof, self.steps = actuator, range, dof, steps
         self.n_actuators = len(self.legs) * dof
-        self.n_sensors = 0
+        self.n_sensors = len(self.legs) * len(sensors)
+        self.stepwise = bool(sensors)  # closed loop: the network hears its hips (legged_episode)
         n = len(self.legs)
         group_of = {leg: k for k, g in enumerate(groups) for leg in g}
         self._group_index = [group_of[leg] for leg in self.legs]
@@ -375,6 +255,12 @@ class LeggedBody(Body):
         extras = {} if downs is None else {"down": downs.permute(2, 1, 0)}  # (P, T, legs): feet on the ground
         return Rollout(distance / (self._per_group if n > 1 else 1), pos[1:], extras)
 
+    def start(self, batch: int, *, device: torch.device, dtype: torch.dtype) -> LeggedEpisode:
+        """A closed-loop episode of ``batch`` copies: the network hears the hip positions (``sensors: [hip]``)."""
+        if not self.stepwise:
+            return super().start(batch, device=device, dtype=dtype)
+        return LeggedEpisode(self, batch, device=device, dtype=dtype)
+
     def report(self, positions: torch.Tensor, extras: dict[str, torch.Tensor]) -> dict[str, Any]:
         """Stride or shuffle: strokes, mean stroke, duty factor, phase offset of one trace (5.4, 6.2)."""
         down = extras["down"][0] if "down" in extras else None
@@ -395,7 +281,7 @@ class LeggedBody(Body):
     @property
     def rule(self) -> StrideRule | None:
         """The stride rule of ``knee_reset`` and ``swing`` (6.2, 5.4), or None for the thesis' rule of 5.4."""
-        return _stride_rule(self.actuator, self.dof, self.knee_reset, self.swing)
+        return stride_rule(self.actuator.contact[0], self.dof, self.knee_reset, self.swing)
 
     def leg_range(self) -> tuple[int, int]:
         """The actuator's ground-contact band (5.4)."""
@@ -422,6 +308,8 @@ class LeggedBody(Body):
         }
         if self.rule is not None:  # only where set: the thesis-rule bodies' files stay as they were
             out.update(knee_reset=self.knee_reset, swing=self.swing)
+        if self.sensors:
+            out["sensors"] = list(self.sensors)
         if self._max is not None:
             out["max_fitness"] = self._max
         return out
@@ -439,6 +327,8 @@ class LeggedBody(Body):
         }
         if self.rule is not None:
             out.update(knee_reset=self.knee_reset, swing=self.swing)
+        if self.sensors:
+            out["sensors"] = list(self.sensors)
         if self._max is not None:
             out["max_fitness"] = self._max
         return out

@@ -88,6 +88,8 @@ def power_strokes(trace: np.ndarray, least: float) -> list[float]:
     if rising and high - low >= least:
         out.append(high - low)
     return out
+
+
 FLIP_COS = math.cos(math.radians(60.0))
 """A torso whose up axis has a vertical component below this (tilted past 60 degrees) has flipped."""
 

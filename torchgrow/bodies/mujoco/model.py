@@ -94,7 +94,14 @@ def biped_spec(dof: int, hip_range: float) -> ModelSpec:
     x, y = 0.12, 0.12
     legs = (LegLayout("left", x, y), LegLayout("right", x, -y))
     return ModelSpec(
-        legs, (0.16, 0.07, 0.025), 1.6, hip_range=hip_range, dof=dof, skid=-0.1, knee_stiffness=0.15, hip_z=0.09,
+        legs,
+        (0.16, 0.07, 0.025),
+        1.6,
+        hip_range=hip_range,
+        dof=dof,
+        skid=-0.1,
+        knee_stiffness=0.15,
+        hip_z=0.09,
         belly_friction=0.05,
     )
 

@@ -39,6 +39,8 @@ CAMERA_AZIMUTH = 90.0
 """Degrees: the camera looks along +y, at the robot's right side, so +x (forward) runs left to right."""
 GIF_EVERY = 5
 """Network steps between the GIF's frames (the GIF plays in real time)."""
+
+
 @dataclass(frozen=True)
 class Replay:
     """One candidate's episode replayed and rendered: frames, their steps, the torso's x in each, the rollout."""

@@ -1,0 +1,14 @@
+# @package _global_
+# Beyond the thesis: quadruped_trot (6.3: SADM, 180 positions, range 1, trot
+# {FL,RR},{FR,RL}, es=wide) under the knee-lock reset of 6.2 (Fig. 6-1) at position 18,
+# so only full strides score. Maximum 360 (454 2/3 without the reset). Closed loop
+# on the hip positions, as biped_walk_stride (open loop the walk stalled at one stroke).
+defaults:
+  - override /body: quadruped
+  - override /neuron: sadm
+  - override /placement: free
+  - override /es: wide
+
+body: {gait: trot, actuator: 180, range: 1, dof: 1, knee_reset: 18, sensors: [hip]}
+growth: {module_sizes: [5, 3, 2, 4, 4, 5], max_modules: 10, default_size: 4, patience: 3, full_sensors: true,
+         hear_sensors: true}

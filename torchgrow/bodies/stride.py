@@ -1,0 +1,169 @@
+"""The stride rules of the step-counting legs and their exact maxima (thesis 5.4, 6.2, Fig. 6-1).
+
+The thesis' own distance rule (5.4) pays a one-position shuffle at the edge of
+the contact band as much as a full stride.  For its MMM experiments of 6.2 the
+thesis modified the actuator (Fig. 6-1): "the leg joint is forced to move up to
+the knee lock reset point from the forward ground contact point before the robot
+propels its body forward on the next stride"; for 2 DOF (5.4) "when the leg is
+moving forward from the rear, it has to lift the second degree of freedom until
+the forward position is reached and then place it on the ground".
+
+* ``knee_reset: R`` (1 DOF, the passive knee): a leg is *armed* when its hip
+  reaches position R or further forward; any forward move from behind R disarms
+  it (the knee unlocks on the way forward and locks again only at R).
+* ``swing: full`` (2 DOF): a forward move with the foot lifted from behind the
+  point disarms the leg; it is armed again when its hip reaches the forward
+  contact point ``lo`` (or ``knee_reset``, where set).  A foot put down before
+  that drags as any foot swung forward on the ground inside the band does.
+
+A stroke (5.4's rule, ``LeggedBody.rollout``) counts only while its leg is
+armed; legs start at 0, armed.  The shuffle no longer scores: after a stroke the
+leg must travel forward to R before its next one counts.
+
+``gait_max_fitness`` is the exact maximum of a gait under either rule (or none)
+by dynamic programming over each group's hip position and armed state.  The
+50-position biped with the reset at 5 has the maximum 417 (the thesis: "a
+maximum distance of 430 ... 14.25 complete strides"): the steady walk between 5
+and 40 scores 30 of every 35 steps (6/7, 428.6 in 500 steps), and the start costs
+about 12 more, since both legs start at 0 and a stroke counts only while the
+other leg really swings forward.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+import torch
+
+
+@dataclass(frozen=True)
+class StrideRule:
+    """When a leg's strokes count: the knee-lock reset of 6.2 (Fig. 6-1) and the 2-DOF swing of 5.4.
+
+    ``reset`` is the re-arming point: a leg whose hip reaches it (or further
+    forward) is armed; ``keep_down`` says what keeps an armed leg armed while it
+    is behind that point: ``False`` (the passive knee, 1 DOF) only moving back,
+    so any forward move from behind the point disarms it (the knee unlocks);
+    ``True`` (the lift joint, 2 DOF) moving back or keeping the foot down, so a
+    forward move with the foot lifted disarms it.  A stroke counts only while
+    its leg is armed; legs start at 0, armed.
+    """
+
+    reset: int
+    keep_down: bool
+
+    def armed(self, before: torch.Tensor, after: torch.Tensor, keep: torch.Tensor) -> torch.Tensor:
+        """Whether each leg is armed before each step, (T, ...) bool, from its positions and keep flags.
+
+        ``before``/``after``: the hip position before and after each step (T, ...);
+        ``keep``: the step keeps an armed leg armed.  armed[0] is True and
+        armed[t + 1] = after[t] <= reset or (armed[t] and keep[t]), computed
+        without a time loop: a leg is armed when its last re-arming is later
+        than its last disarming (running maxima of their step indices).
+        """
+        steps = before.shape[0]
+        idx = torch.arange(steps + 1, device=before.device).view(-1, *([1] * (before.dim() - 1)))
+        rearm = torch.cat([torch.ones_like(before[:1], dtype=torch.bool), after <= self.reset])
+        disarm = torch.cat([torch.zeros_like(rearm[:1]), ~keep & ~rearm[1:]])
+        last_rearm = torch.where(rearm, idx, -1).cummax(0).values
+        last_disarm = torch.where(disarm, idx, -1).cummax(0).values
+        return (last_rearm > last_disarm)[:-1]
+
+
+@lru_cache(maxsize=64)
+def gait_max_fitness(
+    positions: int,
+    lo: int,
+    hi: int,
+    steps: int,
+    groups: int | tuple[int, ...],
+    rule: StrideRule | None = None,
+) -> float:
+    """Exact maximum distance of a gait by dynamic programming over its groups' hip positions (5.4, 6.2).
+
+    ``groups`` is the tuple of group sizes (1 or 2 groups of equal size; an int k
+    means k groups of one leg).  The state is each group's hip position (the
+    legs of a group moving together) and, under a stride ``rule``, whether the
+    group is armed; each step every group moves back or forward (with the
+    swing rule of 2 DOF, forward with the foot lifted or down, a foot down in
+    the band dragging) and scores as ``LeggedBody.rollout`` scores it.  The lift
+    joints are otherwise set as each step needs (down on a stroke, up on a
+    swing), so 2 DOF without the swing rule has the 1-DOF maximum.
+    """
+    sizes = (1,) * groups if isinstance(groups, int) else tuple(groups)
+    if len(sizes) not in (1, 2):
+        raise ValueError(f"the exact maximum is computed for gaits of 1 or 2 groups, got {len(sizes)}")
+    n = sum(sizes)
+    relations, per_group = max(n - 1, 1), n / len(sizes)
+    arms = 2 if rule is not None else 1
+    axes = [np.arange(positions + 1)] * len(sizes) + [np.arange(arms) == arms - 1] * len(sizes)
+    grids = np.meshgrid(*axes, indexing="ij")
+    pos, armed = grids[: len(sizes)], grids[len(sizes) :]
+    neg = -1e18
+    best = np.full(grids[0].shape, neg)
+    best[(0,) * len(sizes) + (arms - 1,) * len(sizes)] = 0.0
+    # per group: (moves back, foot down); the swing rule adds the forward move with the foot down
+    options = [(True, True), (False, False)] + ([(False, True)] if rule is not None and rule.keep_down else [])
+    moves = []
+    for choice in itertools.product(options, repeat=len(sizes)):
+        back = [b for b, _ in choice]
+        new = [np.clip(g + (1 if b else -1), 0, positions) for g, b in zip(pos, back, strict=True)]
+        push = [(g < positions) if b else np.zeros_like(g, bool) for g, b in zip(pos, back, strict=True)]
+        swing = [np.zeros_like(g, bool) if b else (g > 0) for g, b in zip(pos, back, strict=True)]
+        score = np.zeros(grids[0].shape)
+        for k, (g, b) in enumerate(zip(pos, back, strict=True)):
+            if not b:
+                continue
+            stroke = (g >= lo) & (g + 1 <= hi) & armed[k]
+            holds = (sizes[k] - 1) * push[k] + sum(sizes[j] * swing[j] for j in range(len(sizes)) if j != k)
+            if n == 1:
+                holds = np.ones_like(g)
+            score = score + sizes[k] * stroke * holds / (relations if n > 1 else 1)
+        for k, (g, (b, down)) in enumerate(zip(pos, choice, strict=True)):
+            if not b and down:  # the swing rule's foot put down early: each leg of the group drags
+                score = score - sizes[k] * ((g >= lo + 1) & (g <= hi))
+        if rule is None:
+            new_armed = list(armed)
+        else:
+            new_armed = [
+                (m <= rule.reset) | (a & (b or (rule.keep_down and down)))
+                for m, a, (b, down) in zip(new, armed, choice, strict=True)
+            ]
+        index = tuple(new) + tuple(a.astype(int) if arms > 1 else np.zeros_like(a, int) for a in new_armed)
+        moves.append((np.ravel_multi_index(index, best.shape).ravel(), (score / per_group).ravel()))
+    target = torch.from_numpy(np.concatenate([idx for idx, _ in moves]))
+    gains = torch.from_numpy(np.concatenate([score for _, score in moves]))
+    repeats = len(moves)
+    cur = torch.from_numpy(best.ravel())
+    for _ in range(steps):
+        cand = cur.repeat(repeats) + gains
+        cur = torch.full_like(cur, neg).scatter_reduce_(0, target, cand, reduce="amax")
+    return float(cur.max())
+
+
+def stride_rule(lo: int, dof: int, knee_reset: int | None, swing: str) -> StrideRule | None:
+    """The stride rule a body's ``knee_reset`` and ``swing`` settings ask for, checked; ``lo`` the contact point."""
+    if swing not in ("off", "full"):
+        raise ValueError(
+            f"swing={swing!r}: expected 'off' or 'full' (2 DOF: a lifted foot swings to the contact point)"
+        )
+    if knee_reset is not None and not (isinstance(knee_reset, int) and 0 <= knee_reset <= lo):
+        raise ValueError(
+            f"knee_reset={knee_reset!r}: expected a hip position from 0 to the forward contact point {lo} "
+            f"(the thesis' 5 of the 50-position actuator), or null for off"
+        )
+    if swing == "full":
+        if dof != 2:
+            raise ValueError(f"swing='full' needs dof=2 (a lift joint to swing the foot on), got dof={dof}")
+        return StrideRule(reset=lo if knee_reset is None else knee_reset, keep_down=True)
+    if knee_reset is None:
+        return None
+    if dof != 1:
+        raise ValueError(
+            f"knee_reset={knee_reset} is the passive knee's rule (dof 1); with dof={dof} set swing='full' "
+            "(knee_reset then moves the point the lifted foot must reach)"
+        )
+    return StrideRule(reset=knee_reset, keep_down=False)
