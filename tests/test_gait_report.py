@@ -28,11 +28,11 @@ PHYSICS = {"speed_m_s": 0.1234, "strokes": {"FL": 3, "FR": 2}, "strides": True, 
 
 def test_the_gait_line_reads_a_legged_and_a_physics_report():
     assert gait_line(LEGGED) == (
-        "gait: stride, mean stroke 31.25 positions, strokes left 7, right 7, duty 0.42/0.41, phase offset 0.50"
+        "gait: stride, mean stroke 31.2 positions, strokes left 7, right 7, duty 0.42/0.41, phase offset 0.50"
     )
     jump = {**LEGGED, "word": "shuffle", "mean_stroke": 1.0, "phase_offset": None}
     assert gait_line(jump).endswith(
-        "shuffle, mean stroke 1 positions, strokes left 7, right 7, duty 0.42/0.41, no phase offset"
+        "shuffle, mean stroke 1.0 positions, strokes left 7, right 7, duty 0.42/0.41, no phase offset"
     )
     assert gait_line(PHYSICS) == "gait: 0.123 m/s, power strokes FL 3, FR 2, strides"
     assert gait_line({**PHYSICS, "strides": False, "flipped": True}).endswith("does not stride, flipped")
@@ -67,7 +67,7 @@ def test_a_run_prints_records_and_logs_the_legged_gait(tmp_path, reporting):
     assert gait["groups"] == [["left"], ["right"]]
     assert json.loads((tmp_path / "run" / "summary.json").read_text())["gait"] == gait
     line = next(x for x in out.getvalue().splitlines() if x.startswith("gait: "))
-    assert line == gait_line(gait) and f"mean stroke {gait['mean_stroke']:g} positions" in line
+    assert line == gait_line(gait) and f"mean stroke {gait['mean_stroke']:.1f} positions" in line
     acc = EventAccumulator(str(tmp_path / "run" / "tb"), size_guidance={"scalars": 0})
     acc.Reload()
     strokes = acc.Scalars("gait/mean_stroke")

@@ -17,16 +17,24 @@ from hydra import compose, initialize_config_dir
 
 import torchgrow.config  # noqa: F401 -- registers the config schemas
 from torchgrow.config import validate
+from torchgrow.engine import simulate_network
 from torchgrow.growth import at_maximum, grow_network
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
-EXPERIMENTS = sorted(p.stem for p in (CONF / "experiment").glob("*.yaml"))
+EXPERIMENTS = sorted(p.stem for p in (CONF / "experiment").glob("*.yaml") if not p.stem.startswith("mujoco_"))
+"""The physics experiments have no maximum: docs/physics.md measures them against their peers."""
 THESIS_FIGURE = {  # absolute, or share of max
     "biped_walk": 440.0,
+    "biped_walk_mmm_1": 377.0,  # 6.2, Fig. 6-3: six modules, under the knee-lock reset
+    "biped_walk_mmm_2": 396.0,  # 6.2, Fig. 6-4
     "placement_rear_then_front": 450.0 / 480.0,
     "integration": 1997.0,
 }
 EVERY_STAGE = {"vision", "vision_sadm_drift"}  # 8.2: every pattern of every stage mastered (median)
+SHARE = {"biped_walk_mmm_1": 0.0, "biped_walk_mmm_2": 0.0}  # the thesis' figures are the target (Figs. 6-3, 6-4)
+SHARE.update(dict.fromkeys(("biped_walk_stride", "quadruped_trot_stride", "biped_2dof_stride"), 0.90))  # issue 15
+STRIDE_EVERY_SEED = {"biped_walk_stride", "quadruped_trot_stride", "biped_2dof_stride"}  # issue 15
+STRIDE_BEST = {"biped_walk_mmm_1", "biped_walk_mmm_2"}  # issue 15: the best gait classed a stride
 STALLS = {"vision_sadm": 1}  # 8.2: SADM masters stage 1 but stalls in stage 2 (index 1), the thesis' finding
 
 
@@ -34,6 +42,15 @@ def _grow(name: str, seed: int):
     with initialize_config_dir(config_dir=str(CONF), version_base=None):
         cfg = compose(config_name="config", overrides=[f"+experiment={name}", f"seed={seed}", "quiet=true"])
     return grow_network(validate(cfg))
+
+
+def _gait_word(name: str, result) -> str:
+    """Stride or shuffle (torchgrow/bodies/gait.py) of a run's final network on its last stage's body."""
+    with initialize_config_dir(config_dir=str(CONF), version_base=None):
+        cfg = compose(config_name="config", overrides=[f"+experiment={name}", "quiet=true"])
+    body = validate(cfg).stages[-1].body
+    sim = simulate_network(result.network, body)
+    return body.report(sim.positions[:, 0], {k: v[:1] for k, v in sim.extras.items()})["word"]
 
 
 def _median_stage(results, k: int) -> float:
@@ -54,7 +71,12 @@ def test_experiment_reaches_95_percent_of_its_maximum(name):
         assert _median_stage(results, k) == top, f"{name}: stage {k + 1} median below its maximum {top}"
     best = statistics.median(r.best_fitness for r in results)
     top = results[0].max_fitness
-    assert best >= 0.95 * top, f"{name}: median {best} of max {top}"
+    share = SHARE.get(name, 0.95)
+    assert best >= share * top, f"{name}: median {best} of max {top}, below {share:.0%}"
+    if name in STRIDE_EVERY_SEED:
+        assert [_gait_word(name, r) for r in results] == ["stride"] * 5, f"{name}: a seed shuffles"
+    if name in STRIDE_BEST:
+        assert _gait_word(name, max(results, key=lambda r: r.best_fitness)) == "stride", f"{name}: best shuffles"
     figure = THESIS_FIGURE.get(name)
     if figure is not None:
         assert best >= (figure if figure > 1 else figure * top), f"{name}: median {best} below the thesis' {figure}"

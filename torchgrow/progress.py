@@ -47,7 +47,7 @@ def gait_line(gait: dict[str, Any]) -> str:
         duty = "/".join(f"{d:.2f}" for d in gait["duty_factor"].values())
         offset = gait.get("phase_offset")
         phase = "no phase offset" if offset is None else f"phase offset {offset:.2f}"
-        stroke = f"mean stroke {gait['mean_stroke']:g} positions"
+        stroke = f"mean stroke {gait['mean_stroke']:.1f} positions"
         return f"gait: {gait['word']}, {stroke}, strokes {strokes}, duty {duty}, {phase}"
     if "speed_m_s" in gait:
         strokes = ", ".join(f"{leg} {n}" for leg, n in gait["strokes"].items())

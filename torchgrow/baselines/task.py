@@ -43,6 +43,10 @@ TASKS: dict[str, str] = {
     "biped_walk": "biped walk {L},{R}, 180 positions, range 1, SADM (6.2, Fig. 6-10)",
     "quadruped_trot": "quadruped trot {FL,RR},{FR,RL}, hips only, SADM (6.3, Fig. 6-13, C.1)",
     "vision_3x3": "vision stage 2, the 3x3 block and its 4 patterns, McCulloch-Pitts neurons (8.2, Fig. 8-8)",
+    "biped_walk_stride": "biped walk, 180 positions, range 1, SADM, knee-lock reset at 18, hearing its hips "
+    "(the stride rule, beyond the thesis)",
+    "quadruped_trot_stride": "quadruped trot, hips only, SADM, knee-lock reset at 18, hearing its hips "
+    "(the stride rule, beyond the thesis)",
     "mujoco_trot": "MuJoCo quadruped, 1-DOF hips on the 50-position pulse actuator, SADM, metres forward in 5 s "
     "(physics, beyond the thesis)",
 }
