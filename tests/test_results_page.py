@@ -222,3 +222,37 @@ def test_an_old_summary_without_gait_gets_it_from_its_network_file(tmp_path, mon
     assert mod.run_gait({**run, "gait": {"word": "stride"}}) == ({"word": "stride"}, False)
     (run_dir / "network.json").unlink()
     assert mod.run_gait(run) == (None, False) and mod.stride_lines([run], run) == []
+
+
+def test_fitness_after_each_module_stands_beside_the_thesis_figures(tmp_path):
+    mod = _results_module()
+    runs = [{"module_fitness": [338.0, 344.0, 357.0]}, {"module_fitness": [342.0, 360.0]}, {"module_fitness": [300.0]}]
+    lines = mod.module_table("biped_walk_mmm_1", runs)
+    rows = [line for line in lines if line.startswith("| ") and line[2].isdigit()]
+    assert rows == [
+        "| 1 | 338 (300-342) | 3 | 341 |",  # the thesis' 341 after module 1 (6.2, Fig. 6-3)
+        "| 2 | 352 (344-360) | 2 |  |",
+        "| 3 | 357 (357-357) | 1 | 373 |",
+    ]
+    assert mod.module_table("biped_walk_mmm_1", [{"module_fitness": [1.0]}]) == []  # one module: no table
+
+
+def test_a_strides_block_is_written_into_the_page_and_kept_when_the_page_is_regenerated(tmp_path, monkeypatch):
+    import sys
+
+    mod = _results_module()
+    page = tmp_path / "results.md"
+    page.write_text("# Results\n\nby hand\n")
+    _run(tmp_path / "strides" / "biped_walk_stride" / "seed0", 0, 330.0, 347.0, 0.5)
+    argv = ["results.py", str(tmp_path / "strides"), "--doc", str(page), "--img", str(tmp_path / "img"), "--block"]
+    monkeypatch.setattr(sys, "argv", [*argv, "strides"])
+    mod.main()
+    text = page.read_text()
+    assert text.startswith("# Results\n\nby hand\n") and "### `biped_walk_stride`" in text
+    block = mod.physics_block(text, "strides")
+    _run(tmp_path / "main" / "biped_walk" / "seed0", 0, 454.0, 454.0, 0.05)
+    base = ["results.py", str(tmp_path / "main"), "--doc", str(page), "--img", str(tmp_path / "img")]
+    monkeypatch.setattr(sys, "argv", [*base, "--preamble", str(tmp_path / "none.md")])
+    mod.main()
+    text = page.read_text()
+    assert "### `biped_walk`" in text and mod.physics_block(text, "strides") == block and "by hand" not in text
