@@ -20,7 +20,14 @@ from torchgrow.bodies import make_body
 from torchgrow.engine import simulate_network
 from torchgrow.io import load_network
 from torchgrow.neurons import FIRING_LEVEL
-from torchgrow.physics_report import bench_lines, equal_evaluations, load_runs, replace_block, run_table
+from torchgrow.physics_report import (
+    bench_lines,
+    combined_table,
+    equal_evaluations,
+    load_runs,
+    replace_block,
+    run_table,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 EXPERIMENTS = ("mujoco_trot", "mujoco_trot_2dof", "mujoco_biped")
@@ -90,6 +97,21 @@ def main() -> None:
         block += [f"Median run (seed {med['seed']}, {med['best_fitness']:.3f} m):", "", *pics, ""]
     for compare in args.compare:
         block += compare_section(compare, args.img)
+    if len(args.compare) > 1:
+        names = ", ".join(c.name for c in args.compare)
+        block += [
+            f"### All comparisons together ({names})",
+            "",
+            "Each method and seed from the last comparison listed that ran it (a method rerun under a changed "
+            "config replaces its earlier rows):",
+            "",
+            *combined_table([c / "compare.csv" for c in args.compare]),
+            "",
+            "At equal evaluations, each method's best distance after as many evaluations as growth spent in that seed:",
+            "",
+            *equal_evaluations([c / "compare_curves.csv" for c in args.compare]),
+            "",
+        ]
     if args.bench is not None:
         block += ["### Speed (scripts/bench.py)", "", *bench_lines(json.loads(args.bench.read_text())), ""]
     for page in (ROOT / "docs" / "physics.md", ROOT / "docs" / "results.md"):

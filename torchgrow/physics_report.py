@@ -90,21 +90,33 @@ def run_table(experiment: str, runs: list[dict]) -> list[str]:
     return [*lines, ""]
 
 
-def equal_evaluations(curves_csv: Path, reference: str = "grow") -> list[str]:
+def _rows(paths: Path | list[Path]) -> dict[tuple[str, int], list[dict]]:
+    """The CSV rows of one or more comparisons by (method, seed); a later file replaces an earlier one's."""
+    import csv
+
+    out: dict[tuple[str, int], list[dict]] = {}
+    for path in [paths] if isinstance(paths, Path) else paths:
+        mine: dict[tuple[str, int], list[dict]] = {}
+        with path.open() as fh:
+            for row in csv.DictReader(fh):
+                mine.setdefault((row["method"], int(row["seed"])), []).append(row)
+        out.update(mine)
+    return out
+
+
+def equal_evaluations(curves_csv: Path | list[Path], reference: str = "grow") -> list[str]:
     """Each method's best distance at the evaluations ``reference`` used, seed by seed (``compare_curves.csv``).
 
     A method's best at E evaluations is the best of its curve points at or below
     E; a reference run that stopped early by its own rule (growth's patience)
-    is so compared at the evaluations it spent, not at the whole budget.
+    is so compared at the evaluations it spent, not at the whole budget.  With
+    several files (comparisons run apart), a method and seed of a later file
+    replace those of an earlier one.
     """
-    import csv
-
-    curves: dict[tuple[str, int], list[tuple[int, float]]] = {}
-    with curves_csv.open() as fh:
-        for row in csv.DictReader(fh):
-            curves.setdefault((row["method"], int(row["seed"])), []).append(
-                (int(row["evaluations"]), float(row["best_fitness"]))
-            )
+    curves = {
+        key: [(int(r["evaluations"]), float(r["best_fitness"])) for r in rows]
+        for key, rows in _rows(curves_csv).items()
+    }
     methods = sorted({m for m, _ in curves}, key=lambda m: (m != reference, m))
     seeds = sorted({s for m, s in curves if m == reference})
     if not seeds:
@@ -130,6 +142,29 @@ def equal_evaluations(curves_csv: Path, reference: str = "grow") -> list[str]:
         lines.append(f"| {seed} | {evals:,} | " + " | ".join(cells) + " |")
     lines.append("| median | | " + " | ".join(f"{statistics.median(v):.3f}" if v else "-" for v in at.values()) + " |")
     return lines
+
+
+def combined_table(compare_csvs: list[Path]) -> list[str]:
+    """Every method's final best distance over all comparisons (``compare.csv``), median (range), seed by seed.
+
+    A method and seed of a later comparison replace those of an earlier one
+    (a method rerun under a changed config), so each method counts once a seed.
+    """
+    rows = _rows(compare_csvs)
+    methods = sorted({m for m, _ in rows})
+    lines = ["| method | seeds | final best (m), median (range) | per seed | evaluations used, median |"]
+    lines.append("|---|---|---|---|---|")
+    ranked = []
+    for m in methods:
+        runs = sorted((seed, r[0]) for (mm, seed), r in rows.items() if mm == m)
+        best = [float(r["best_fitness"]) for _, r in runs]
+        evals = [int(r["evaluations"]) for _, r in runs]
+        per_seed = ", ".join(f"{seed}: {float(r['best_fitness']):.3f}" for seed, r in runs)
+        span = f"{statistics.median(best):.3f} ({min(best):.3f}-{max(best):.3f})"
+        ranked.append(
+            (statistics.median(best), f"| {m} | {len(runs)} | {span} | {per_seed} | {statistics.median(evals):,.0f} |")
+        )
+    return lines + [line for _, line in sorted(ranked, reverse=True)]
 
 
 def bench_lines(data: dict) -> list[str]:
