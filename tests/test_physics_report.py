@@ -80,11 +80,11 @@ def test_comparisons_run_apart_combine_with_a_rerun_method_replacing_its_rows(tm
     from torchgrow.physics_report import combined_table, equal_evaluations
 
     head = "task,method,seed,budget,evaluations,generations,best_fitness,max_fitness"
-    first = _csv(tmp_path / "a" / "compare.csv", head, ["t,grow,0,100,90,1,0.5,n/a", "t,peer,0,100,100,1,0.8,n/a"])
+    first = _csv(tmp_path / "a" / "compare.csv", head, ["t,grow,0,100,90,1,0.5,n/a", "t,peer,0,100,100,1,0.85,n/a"])
     again = _csv(tmp_path / "b" / "compare.csv", head, ["t,grow,0,100,100,1,0.9,n/a", "t,grow,1,100,80,1,0.7,n/a"])
     table = combined_table([first, again])
-    assert table[2] == "| grow | 2 | 0.800 (0.700-0.900) | 0: 0.900, 1: 0.700 | 90 |"  # b's seed 0 replaced a's
-    assert table[3] == "| peer | 1 | 0.800 (0.800-0.800) | 0: 0.800 | 100 |" and len(table) == 4
+    assert table[2] == "| peer | 1 | 0.850 (0.850-0.850) | 0: 0.850 | 100 |" and len(table) == 4  # best first
+    assert table[3] == "| grow | 2 | 0.800 (0.700-0.900) | 0: 0.900, 1: 0.700 | 90 |"  # b's seed 0 replaced a's
     curve = "method,seed,evaluations,best_fitness"
     a = _csv(tmp_path / "a" / "curves.csv", curve, ["grow,0,50,0.1", "peer,0,40,0.6", "peer,0,100,0.8"])
     b = _csv(tmp_path / "b" / "curves.csv", curve, ["grow,0,60,0.9"])
