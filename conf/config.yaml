@@ -6,6 +6,7 @@ defaults:
   - neuron: sadm
   - placement: free
   - es: default
+  - override hydra/job_logging: none   # the run's lines go to its grow.log (torchgrow.run.Tee)
   - _self_
 
 seed: 0          # seeds the one torch.Generator every random draw comes from
@@ -29,6 +30,7 @@ growth:
   listen_first: false       # true: a stage's first module drives no earlier neuron (8.3; for new actuators, 7.3)
 
 hydra:
+  output_subdir: null   # torchgrow writes .hydra/ itself once the run is accepted: a refused run touches nothing
   run:
     dir: runs/${now:%Y-%m-%d_%H-%M-%S}
   sweep:

@@ -67,13 +67,27 @@ def test_config_errors_exit_non_zero_with_a_clear_message_and_no_traceback(tmp_p
     assert proc.returncode != 0 and "biped" in proc.stderr and "nosuch" in proc.stderr
 
 
-def test_an_existing_run_is_never_overwritten(tmp_path):
+def _files(run: Path) -> dict[str, bytes]:
+    return {p.relative_to(run).as_posix(): p.read_bytes() for p in sorted(run.rglob("*")) if p.is_file()}
+
+
+def test_an_existing_run_is_never_overwritten_nor_its_record_touched(tmp_path):
     run = tmp_path / "run"
     assert _grow(*TINY, "growth.module_sizes=[2]", f"hydra.run.dir={run}").returncode == 0
-    before = (run / "summary.json").read_bytes()
+    before = _files(run)
+    assert ".hydra/config.yaml" in before and ".hydra/overrides.yaml" in before and "summary.json" in before
+    assert b"growth.module_sizes=[2]" in before[".hydra/overrides.yaml"]
     proc = _grow(*TINY, "seed=1", f"hydra.run.dir={run}")
     assert proc.returncode == 2 and "already holds" in proc.stderr
-    assert (run / "summary.json").read_bytes() == before
+    assert _files(run) == before  # every file byte for byte, none added: Hydra's record of the run included
+
+
+def test_grow_log_carries_the_runs_lines(tmp_path):
+    run = tmp_path / "run"
+    proc = _grow(*TINY, f"hydra.run.dir={run}")
+    assert proc.returncode == 0, proc.stderr
+    log = (run / "grow.log").read_text()
+    assert log == proc.stdout and "module 2: 2 neurons" in log and log.rstrip().endswith(f"run dir: {run}")
 
 
 def test_multirun_sweeps_module_plans(tmp_path):

@@ -101,6 +101,8 @@ def grow(cfg: DictConfig | dict, run_dir: str | Path | None = None, *, stream: T
             raise ConfigError(f"run directory {run_dir} already holds a run's results; choose a new one")
         config = OmegaConf.to_container(cfg, resolve=True) if isinstance(cfg, DictConfig) else dict(cfg)
         config.pop("hydra", None)
+        record_hydra(run_dir, cfg)
+    out = Tee(out, run_dir / "grow.log")
     dash = Dashboard(
         run_dir / "tb",
         config,
@@ -268,6 +270,50 @@ def run_dir_is_fresh(path: Path) -> bool:
     """Whether ``path`` holds no earlier run (results or checkpoints): nothing is ever overwritten."""
     taken = ("summary.json", "network.json", "checkpoints", "tb", "parts")
     return not any((path / name).exists() for name in taken)
+
+
+def record_hydra(run_dir: Path, cfg: DictConfig | dict) -> None:
+    """Write Hydra's record of an accepted run (``.hydra/``: config, overrides, hydra) into ``run_dir``.
+
+    Hydra itself writes nothing (``hydra.output_subdir: null`` in conf/config.yaml),
+    so a run refused before any work leaves an earlier run's record as it was.
+    Outside Hydra (``grow`` from Python) there is nothing to record.
+    """
+    try:
+        from hydra.core.hydra_config import HydraConfig
+
+        hydra_cfg = HydraConfig.get()
+    except (ImportError, ValueError):
+        return
+    where = run_dir / ".hydra"
+    where.mkdir(exist_ok=True)
+    task = OmegaConf.create({k: v for k, v in cfg.items() if k != "hydra"}) if isinstance(cfg, DictConfig) else cfg
+    atomic_write_text(where / "config.yaml", OmegaConf.to_yaml(task))
+    atomic_write_text(where / "overrides.yaml", OmegaConf.to_yaml(OmegaConf.create(list(hydra_cfg.overrides.task))))
+    atomic_write_text(where / "hydra.yaml", OmegaConf.to_yaml(OmegaConf.create({"hydra": hydra_cfg})))
+
+
+class Tee:
+    """A text stream that writes to ``stream`` and appends the run's lines to its ``grow.log`` as well.
+
+    Live progress bars (writes with a carriage return or an escape sequence)
+    go to the stream only; the log file is created by its first line.
+    """
+
+    def __init__(self, stream: TextIO, log: Path) -> None:
+        self.stream, self.log = stream, log
+
+    def write(self, text: str) -> int:
+        if text and "\r" not in text and "\x1b" not in text:
+            with self.log.open("a") as fh:
+                fh.write(text)
+        return self.stream.write(text)
+
+    def flush(self) -> None:
+        self.stream.flush()
+
+    def isatty(self) -> bool:
+        return self.stream.isatty()
 
 
 def _hydra_dir() -> Path:

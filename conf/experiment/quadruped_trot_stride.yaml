@@ -3,6 +3,8 @@
 # {FL,RR},{FR,RL}, es=wide) under the knee-lock reset of 6.2 (Fig. 6-1) at position 18,
 # so only full strides score. Maximum 360 (454 2/3 without the reset). Closed loop
 # on the hip positions, as biped_walk_stride (open loop the walk stalled at one stroke).
+# A module that stalls for 15 generations restarts, up to twice (seed 0: 291.8 after ten
+# modules without restarts, 305 after three with them).
 defaults:
   - override /body: quadruped
   - override /neuron: sadm
@@ -11,4 +13,4 @@ defaults:
 
 body: {gait: trot, actuator: 180, range: 1, dof: 1, knee_reset: 18, sensors: [hip]}
 growth: {module_sizes: [5, 3, 2, 4, 4, 5], max_modules: 10, default_size: 4, patience: 3, full_sensors: true,
-         hear_sensors: true}
+         hear_sensors: true, restarts: 2, module_patience: 15}
