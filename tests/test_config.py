@@ -52,7 +52,8 @@ def test_every_config_option_composes_and_validates():
         for group, options in groups.items():
             assert options, group
             for option in options:
-                cfg = compose(config_name="config", overrides=[f"{group}={option}"])
+                plan = ["growth.module_sizes=[8]"] if group == "body" else []  # a first module for every actuator
+                cfg = compose(config_name="config", overrides=[f"{group}={option}", *plan])
                 settings = validate(cfg)
                 if group == "es":  # each ES option's population, as its file gives it
                     import yaml
@@ -63,6 +64,37 @@ def test_every_config_option_composes_and_validates():
                     assert getattr(settings, group).name == option
         settings = validate(compose(config_name="config", overrides=["body.actuator=50", "neuron=mmm"]))
         assert settings.body.max_fitness == 489 and settings.neuron.name == "mmm"
+
+
+@pytest.mark.parametrize(
+    ("overrides", "message"),
+    [
+        (
+            ["body=quadruped", "growth.module_sizes=[3,3]"],
+            "growth.module_sizes: the first module has 3 neurons, "
+            "but it drives the body's 4 actuators (one neuron each); give it >= 4",
+        ),
+        (
+            ["placement=front", "growth.module_sizes=[2,1]"],
+            "module 2 has 1 neurons, but under front placement every module drives the body's 2 actuators",
+        ),
+        (
+            ["+experiment=biped_2dof", "stages.1.growth.module_sizes=[1,1]"],
+            "stages[1].growth.module_sizes: the first module has 1 neurons, but it drives the body's 2 new actuators",
+        ),
+    ],
+)
+def test_a_plan_the_body_cannot_grow_is_refused_by_validate(overrides, message):
+    from pathlib import Path
+
+    from hydra import compose, initialize_config_dir
+
+    conf = Path(__file__).resolve().parents[1] / "conf"
+    with initialize_config_dir(config_dir=str(conf), version_base=None):
+        cfg = compose(config_name="config", overrides=overrides)
+    with pytest.raises(ConfigError) as err:
+        validate(cfg)
+    assert message in str(err.value)
 
 
 def test_a_single_number_starts_every_neuron_there():

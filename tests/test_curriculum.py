@@ -84,13 +84,13 @@ def test_listen_first_keeps_the_new_actuators_module_from_driving_the_frozen_net
 
 def test_a_stage_first_module_needs_a_neuron_per_new_actuator():
     stages = [TWO_STAGES[0], {**TWO_STAGES[1], "growth": {"module_sizes": [1]}}]
-    with pytest.raises(ValueError, match="2 new actuators"):
-        grow_network(_settings(stages))
+    with pytest.raises(ConfigError, match=r"stages\[1\].growth.module_sizes: .* drives the body's 2 new actuators"):
+        _settings(stages)  # refused by validate, before any work
 
 
 def test_stages_cannot_remove_actuators_and_are_validated():
-    with pytest.raises(ConfigError, match="deconstraint only adds actuators"):
-        _settings([TWO_STAGES[1], TWO_STAGES[0]])
+    with pytest.raises(ConfigError, match="deconstraint only adds actuators"):  # a first module for all 4 first
+        _settings([{**TWO_STAGES[1], "growth": {"module_sizes": [4]}}, TWO_STAGES[0]])
     with pytest.raises(ConfigError, match=r"stages\[0\] \(x\): body 'biped': unknown gait"):
         _settings([{"name": "x", "body": {"gait": "gallop"}}])
     with pytest.raises(ConfigError, match=r"unknown key stages\[0\].bodies"):

@@ -64,7 +64,7 @@ def test_plan_beyond_the_list_uses_default_size(tiny_settings):
 def test_front_modules_need_one_neuron_per_actuator(tiny_settings):
     import pytest
 
-    with pytest.raises(ValueError, match="needs >= 2 neurons"):
+    with pytest.raises(ValueError, match="under front placement every module drives the body's 2 actuators"):
         grow_network(tiny_settings(**{"placement.name": "front", "growth.module_sizes": [2, 1]}))
 
 

@@ -215,7 +215,9 @@ def _stages(
     """The curriculum: ``stages`` entries merged onto the top-level body, placement and growth."""
     raw = cfg.get("stages")
     if raw is None:
-        return (Stage("main", _body(dict(body_cfg)), Placement(placement), _growth(dict(growth_cfg))),)
+        body, growth = _body(dict(body_cfg)), _growth(dict(growth_cfg))
+        _check_plan("growth", growth, Placement(placement), body, body.n_actuators)
+        return (Stage("main", body, Placement(placement), growth),)
     entries = OmegaConf.to_container(raw, resolve=True) if not isinstance(raw, list) else raw
     if not isinstance(entries, list) or not entries:
         raise ConfigError(f"stages={entries!r}: expected a non-empty list of stages")
@@ -260,8 +262,38 @@ def _stages(
                 f"{where} ({name}): its body has {body.n_actuators} actuators, fewer than the "
                 f"{out[-1].body.n_actuators} of the stage before; deconstraint only adds actuators"
             )
+        fresh = source is None and (k == 0 or isolated)  # a new network: its first module drives every actuator
+        if source is not None:  # the saved network's outputs are known once it is loaded (growth checks them)
+            new = 0
+        else:  # a fresh network drives every actuator; a carried one (or its copies, 7.4) adds the rest
+            new = body.n_actuators - (0 if fresh else copies * out[-1].body.n_actuators)
+        _check_plan(f"{where}.growth", growth, Placement(pl), body, new)
         out.append(Stage(str(name), body, Placement(pl), growth, isolated, source, copies, ranges, es))
     return tuple(out)
+
+
+def _check_plan(where: str, plan: GrowthPlan, placement: Placement, body: Body, new: int) -> None:
+    """Refuse a module plan the body cannot grow under (5.6, 6.4, 7.3): each output needs a neuron to drive it.
+
+    The first module of a stage drives the stage's ``new`` actuators (every one
+    of a fresh network, the lift joints of a deconstraint); under front
+    placement every module drives all of them.
+    """
+    if plan.n_modules == 0:
+        return
+    sizes = [plan.size_of(i) for i in range(plan.n_modules)]
+    if placement.outputs_from_new and min(sizes) < body.n_actuators:
+        k = min(range(len(sizes)), key=lambda i: sizes[i])
+        raise ConfigError(
+            f"{where}.module_sizes: module {k + 1} has {sizes[k]} neurons, but under {placement.name} placement "
+            f"every module drives the body's {body.n_actuators} actuators (one neuron each); "
+            f"give every module (and default_size) >= {body.n_actuators}"
+        )
+    if new > 0 and sizes[0] < new:
+        raise ConfigError(
+            f"{where}.module_sizes: the first module has {sizes[0]} neurons, but it drives the body's {new} "
+            f"{'new ' if new != body.n_actuators else ''}actuators (one neuron each); give it >= {new}"
+        )
 
 
 def validate(cfg: DictConfig | dict) -> Settings:
