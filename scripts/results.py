@@ -42,6 +42,11 @@ THESIS = {
     "biped_walk_stride": ("beyond 6.2", "no figure: the thesis' SADM walk (biped_walk) under the knee-lock reset"),
     "quadruped_trot_stride": ("beyond 6.3", "no figure: the thesis' trot (quadruped_trot) under the knee-lock reset"),
     "biped_2dof_stride": ("beyond 7.3", "no figure: the 2-DOF deconstraint (biped_2dof) under the stride rules"),
+    "legged_hexapod": (
+        "beyond 6.3",
+        "no figure: `body=legged` (a hexapod, tripod gait) grown from the command line with the plan of "
+        "docs/strides.md, the thesis' rule, hearing its hips",
+    ),
     "biped_walk_full": ("6.2, Figs. 6-6, 6-7", "fully connected growth slows or stops; fitness fell with modules"),
     "biped_walk_front": ("6.4, Fig. 6-16", "240, 450, 480 (the maximum) after 2, 2:2, 2:2:2; 6 neurons"),
     "placement_rear_then_front": ("6.4, Figs. 6-17, 6-18", "rear 2:2:4, then front 2:5: 450 of 480; 15 neurons"),
