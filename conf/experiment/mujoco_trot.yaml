@@ -8,8 +8,10 @@
 # angles one module of 4 found a wave gait of full strides (0.58 m in 60 generations).
 # Restarts (growth.restarts=2): a module that stalls for 10 generations starts afresh
 # from a new random population, up to twice, and keeps its best. Without them one leg
-# parked in every seed (0.48-0.90 m); with them seed 0 walked on all four (1.16 m).
-# Fitness: metres forward in 5 s. Measured in docs/physics.md.
+# parked in every seed (median 0.579 m); with them every seed strides on all four
+# legs (median 1.159 m, seeds 0-4).
+# Fitness: metres forward in 5 s. Measured in docs/physics.md (about 3-6 minutes a run
+# on an idle 2-core machine).
 defaults:
   - override /body: mujoco_quadruped
   - override /neuron: sadm
