@@ -84,3 +84,16 @@ def test_missing_and_truncated_files(grown, tmp_path):
     path.write_text(path.read_text()[:200])
     with pytest.raises(NetworkFileError, match="not a readable JSON"):
         load_network(path)
+
+
+def test_a_body_given_to_save_network_is_recorded_and_rebuilds_from_the_file(grown, tmp_path):
+    from torchgrow.bodies import make_body
+
+    body = Biped(actuator=50, knee_reset=5)
+    _, data = load_network(save_network(tmp_path / "net.json", grown, body=body))
+    assert data["body"]["name"] == "biped" and data["body"]["settings"]["knee_reset"] == 5
+    again = make_body(data["body"]["name"], **data["body"]["settings"])
+    assert again.max_fitness == body.max_fitness == 417
+    assert simulate_network(grown, again).fitness.item() == simulate_network(grown, body).fitness.item()
+    _, raw = load_network(save_network(tmp_path / "raw.json", grown, body={"name": "mine"}))
+    assert raw["body"] == {"name": "mine"}  # a dict is written as it is

@@ -76,6 +76,8 @@ def network_to_dict(network: ModularNetwork, **extra: Any) -> dict[str, Any]:
                 "drives": drives,
             }
         )
+    if "body" in extra and not isinstance(extra["body"], dict):  # a Body: its description and settings
+        extra = {**extra, "body": body_record(extra["body"])}
     return {
         "format": FORMAT,
         "version": VERSION,
@@ -87,8 +89,17 @@ def network_to_dict(network: ModularNetwork, **extra: Any) -> dict[str, Any]:
     }
 
 
+def body_record(body: Any) -> dict[str, Any]:
+    """A body as a network file records it: its description and the settings that rebuild it (5.4)."""
+    return {**body.describe(), "settings": body.settings()}
+
+
 def save_network(path: str | Path, network: ModularNetwork, **extra: Any) -> Path:
-    """Write ``network`` (plus JSON-able ``extra`` keys such as body, placement) atomically."""
+    """Write ``network`` (plus JSON-able ``extra`` keys such as placement) atomically.
+
+    ``body=`` a ``Body`` records it (``body_record``), so that ``simulate.py``
+    rebuilds the body from the file alone; a dict is written as it is.
+    """
     return atomic_write_text(path, network_to_json(network, **extra))
 
 

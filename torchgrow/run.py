@@ -208,7 +208,7 @@ def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO
     network_text = network_to_json(
         network,
         placement=settings.placement.name,
-        body={**body.describe(), "settings": body.settings()},
+        body=body,
         meta={"seed": settings.seed, "fitness": float(sim.fitness[0])},
     )
     atomic_write_text(network_file, network_text)
