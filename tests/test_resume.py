@@ -123,3 +123,20 @@ def test_a_finished_run_is_not_resumed_and_stays_untouched(baseline):
 def test_resume_of_a_directory_without_checkpoints_says_so(tmp_path):
     proc = subprocess.run(_cmd(f"resume={tmp_path}"), capture_output=True, text=True, cwd=ROOT, timeout=300)
     assert proc.returncode == 2 and "no checkpoint to resume from" in proc.stderr and "Traceback" not in proc.stderr
+
+
+def test_resume_with_overrides_is_refused_naming_them_and_the_run_is_untouched(tmp_path):
+    run = tmp_path / "run"
+    quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
+    proc = subprocess.Popen(_cmd(*CONFIG, f"hydra.run.dir={run}"), cwd=ROOT, **quiet)
+    deadline = time.time() + 120
+    while not list((run / "checkpoints").glob("ckpt-*.pt")) and time.time() < deadline:
+        time.sleep(0.02)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    before = {p: p.read_bytes() for p in sorted(run.rglob("*")) if p.is_file()}
+    cmd = _cmd(f"resume={run}", "growth.module_sizes=[4,3,3]", "seed=7")
+    refused = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert refused.returncode == 2 and "Traceback" not in refused.stderr
+    assert "these overrides cannot change it: growth.module_sizes=[4,3,3] seed=7" in refused.stderr
+    assert {p: p.read_bytes() for p in sorted(run.rglob("*")) if p.is_file()} == before

@@ -89,6 +89,12 @@ def grow(cfg: DictConfig | dict, run_dir: str | Path | None = None, *, stream: T
         run_dir = Path(str(resume))
         if (run_dir / "summary.json").exists():
             raise ConfigError(f"resume={resume}: that run is complete (summary.json exists); nothing to resume")
+        changed = [o for o in _task_overrides() if not o.startswith(("resume=", "hydra.", "hydra/"))]
+        if changed:
+            raise ConfigError(
+                f"resume={resume} continues the run with the config it was started with; these overrides "
+                f"cannot change it: {' '.join(changed)} (start a new run to change them)"
+            )
         checkpoint = load_latest(run_dir)
         config = checkpoint.config
         settings = validate(config)
@@ -314,6 +320,16 @@ class Tee:
 
     def isatty(self) -> bool:
         return self.stream.isatty()
+
+
+def _task_overrides() -> list[str]:
+    """The command line's config overrides of this Hydra run (none outside Hydra)."""
+    try:
+        from hydra.core.hydra_config import HydraConfig
+
+        return list(HydraConfig.get().overrides.task)
+    except (ImportError, ValueError):
+        return []
 
 
 def _hydra_dir() -> Path:
