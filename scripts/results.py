@@ -261,7 +261,7 @@ def run_gait(run: dict) -> tuple[dict | None, bool]:
         return None, False
     body = make_body(info["name"], **info.get("settings", {}))
     sim = simulate_network(network, body)
-    gait = body.report(sim.positions[:, 0], {k: v[:1] for k, v in sim.extras.items()})
+    gait = sim.report(body)
     return (gait, True) if gait else (None, False)
 
 

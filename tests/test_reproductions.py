@@ -50,7 +50,7 @@ def _gait_word(name: str, result) -> str:
         cfg = compose(config_name="config", overrides=[f"+experiment={name}", "quiet=true"])
     body = validate(cfg).stages[-1].body
     sim = simulate_network(result.network, body)
-    return body.report(sim.positions[:, 0], {k: v[:1] for k, v in sim.extras.items()})["word"]
+    return sim.report(body)["word"]
 
 
 def _median_stage(results, k: int) -> float:

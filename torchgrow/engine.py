@@ -18,6 +18,7 @@ the network hears at the next step (``run_closed_loop``).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import torch
 
@@ -42,6 +43,11 @@ class Simulation:
     outputs: torch.Tensor
     positions: torch.Tensor
     extras: dict[str, torch.Tensor] = field(default_factory=dict)
+
+    def report(self, body: Body, index: int = 0) -> dict[str, Any]:
+        """The body's measurements of candidate ``index`` (``Body.report``): its gait, or {}."""
+        one = {k: v[index : index + 1] for k, v in self.extras.items()}
+        return body.report(self.positions[:, index], one)
 
 
 def _output_selector(outputs: list[int]) -> slice | list[int]:

@@ -37,11 +37,6 @@ def _legs(settings: Settings, network: ModularNetwork, title: str):
     return sim, body_legs_figure(settings.body, sim.positions[:, 0], title=title)
 
 
-def _report(body: Any, sim: Any) -> dict[str, Any]:
-    """The body's measurements of the simulated best candidate (``Body.report``): its gait, or {}."""
-    return body.report(sim.positions[:, 0], {k: v[:1] for k, v in sim.extras.items()})
-
-
 class Film:
     """Filmstrips of a physics body's best candidate after each module and at the end (run dir, TensorBoard).
 
@@ -138,7 +133,7 @@ def grow(cfg: DictConfig | dict, run_dir: str | Path | None = None, *, stream: T
         title = f"{len(network.growth_modules)} modules, {_plan(network.module_sizes)}"
         sim, fig = _legs(stage, network, title)
         strip = film.shoot(stage.body, network, sim, f"film/module_{record.index:02d}", f"after module {record.index}")
-        dash.module(record, network, fig, film=strip, gait=_report(stage.body, sim))
+        dash.module(record, network, fig, film=strip, gait=sim.report(stage.body))
         progress.module_end(record)
 
     def on_module_start(index: int, size: int, generations: int, stage: int) -> None:
@@ -246,7 +241,7 @@ def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO
         "parts": parts,
         "stages": [{k: v for k, v in asdict(st).items() if k != "wall_s"} for st in result.stages],
     }
-    gait = _report(body, sim)
+    gait = sim.report(body)
     if gait:  # a legged body's strokes (stride or shuffle); a physics body's distance, speed, flip and hip sweeps
         summary["gait"] = gait
     atomic_write_text(run_dir / "summary.json", json.dumps(summary, indent=1) + "\n")
@@ -285,11 +280,8 @@ def record_hydra(run_dir: Path, cfg: DictConfig | dict) -> None:
     so a run refused before any work leaves an earlier run's record as it was.
     Outside Hydra (``grow`` from Python) there is nothing to record.
     """
-    try:
-        from hydra.core.hydra_config import HydraConfig
-
-        hydra_cfg = HydraConfig.get()
-    except (ImportError, ValueError):
+    hydra_cfg = _hydra_config()
+    if hydra_cfg is None:
         return
     where = run_dir / ".hydra"
     where.mkdir(exist_ok=True)
@@ -322,20 +314,22 @@ class Tee:
         return self.stream.isatty()
 
 
-def _task_overrides() -> list[str]:
-    """The command line's config overrides of this Hydra run (none outside Hydra)."""
+def _hydra_config() -> Any:
+    """This Hydra run's own config (``HydraConfig``), or None outside a Hydra app."""
     try:
         from hydra.core.hydra_config import HydraConfig
 
-        return list(HydraConfig.get().overrides.task)
+        return HydraConfig.get()
     except (ImportError, ValueError):
-        return []
+        return None
+
+
+def _task_overrides() -> list[str]:
+    """The command line's config overrides of this Hydra run (none outside Hydra)."""
+    hydra_cfg = _hydra_config()
+    return [] if hydra_cfg is None else list(hydra_cfg.overrides.task)
 
 
 def _hydra_dir() -> Path:
-    try:
-        from hydra.core.hydra_config import HydraConfig
-
-        return Path(HydraConfig.get().runtime.output_dir)
-    except (ImportError, ValueError):
-        return Path.cwd()
+    hydra_cfg = _hydra_config()
+    return Path.cwd() if hydra_cfg is None else Path(hydra_cfg.runtime.output_dir)

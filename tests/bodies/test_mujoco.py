@@ -127,7 +127,7 @@ def test_the_engine_scores_a_network_as_the_body_scores_its_commands():
     fire = sim.outputs[..., network_candidates(net).outputs] > 0.5
     assert torch.equal(body.rollout(fire).fitness, sim.fitness)
     assert body.max_fitness is None
-    gait = body.report(sim.positions[:, 0], {k: v[:1] for k, v in sim.extras.items()})
+    gait = sim.report(body)
     assert set(gait) == {"distance_m", "speed_m_s", "flipped", "hip_sweep", "strokes", "mean_stroke", "strides"}
     assert set(gait["hip_sweep"]) == {"FL", "FR", "RL", "RR"}
 

@@ -167,7 +167,7 @@ def run(argv: list[str] | None = None, *, stream: TextIO | None = None) -> int:
     print(f"fitness: {of_max(fitness, body.max_fitness)}{note}", file=out)
     if not args.overrides and isinstance(recorded, (int, float)) and recorded != fitness:
         print("warning: the fitness differs from the one the file records for this body", file=sys.stderr)
-    gait = body.report(sim.positions[:, 0], {k: v[:1] for k, v in sim.extras.items()})
+    gait = sim.report(body)
     if gait:
         print(gait_line(gait), file=out)
     for name, fig in figures.items():
