@@ -18,13 +18,14 @@ import argparse
 import json
 import os
 import shutil
-import statistics
 from pathlib import Path
 
 from torchgrow.cli.run_notes import es_line, placement_line
 from torchgrow.figures import save_figure
 from torchgrow.growth import at_maximum
 from torchgrow.physics_report import BLOCKS, physics_block, replace_block, run_table
+from torchgrow.report.modules import module_table, span
+from torchgrow.report.strides import stride_lines
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -90,33 +91,6 @@ THESIS = {
 THESIS_GAIT_TABLE = {  # 8.3, Table 2: per interface module, fitness for walking, jumping, total
     "integration": [(882, 755, 1637), (910, 840, 1750), (903, 900, 1803), (953, 948, 1901), (998, 999, 1997)],
 }
-
-
-MODULE_THESIS = {  # the thesis' fitness after module k (1-based), where its text gives one
-    "biped_walk": {1: 261, 2: 350, 3: 440},
-    "biped_walk_front": {1: 240, 2: 450, 3: 480},
-    "biped_walk_mmm_1": {1: 341, 3: 373, 6: 377},
-    "biped_walk_mmm_2": {1: 358, 2: 389, 3: 394, 4: 396},
-}
-
-
-def module_table(name: str, runs: list[dict]) -> list[str]:
-    """Fitness after each module, median (range) over the seeds that grew it, beside the thesis' (6.2)."""
-    most = max(len(r.get("module_fitness", [])) for r in runs)
-    if most < 2:
-        return []
-    thesis = MODULE_THESIS.get(name, {})
-    lines = ["Best fitness after each module (seeds that grew it):", ""]
-    lines += ["| module | ours | seeds | thesis |", "|---|---|---|---|"]
-    for k in range(most):
-        got = [r["module_fitness"][k] for r in runs if len(r.get("module_fitness", [])) > k]
-        lines.append(f"| {k + 1} | {_span(got)} | {len(got)} | {thesis.get(k + 1, '')} |")
-    return [*lines, ""]
-
-
-def _span(values: list[float], fmt: str = "{:.0f}") -> str:
-    med = statistics.median(values)
-    return f"{fmt.format(med)} ({fmt.format(min(values))}-{fmt.format(max(values))})"
 
 
 def _runs(exp_dir: Path) -> list[dict]:
@@ -205,17 +179,17 @@ def experiment_section(name: str, runs: list[dict], img_dir: Path, doc_dir: Path
         med = st[order[len(order) // 2]]
         at_max = sum(at_maximum(b, mx) for b in best)
         lines.append(
-            f"| {st[0]['name']} | {_span(best)} | {mx:.1f} | {_span(pct, '{:.1f}')} | {at_max}/{len(best)} | "
-            f"{':'.join(map(str, med['module_sizes']))} | {_span([s['generations'] for s in st])} | "
-            f"{_span([s['evaluations'] for s in st])} |"
+            f"| {st[0]['name']} | {span(best)} | {mx:.1f} | {span(pct, '{:.1f}')} | {at_max}/{len(best)} | "
+            f"{':'.join(map(str, med['module_sizes']))} | {span([s['generations'] for s in st])} | "
+            f"{span([s['evaluations'] for s in st])} |"
         )
     neurons = [r["neurons"] for r in runs]
     wall = [r["wall_s"] for r in runs]
     final = [r["best_fitness"] for r in runs]
     lines += [
         "",
-        f"Whole network: {_span(neurons)} neurons; final best {_span(final, '{:.1f}')} of "
-        f"{runs[0]['max_fitness']:.1f}; wall_s {_span(wall, '{:.1f}')} per run.",
+        f"Whole network: {span(neurons)} neurons; final best {span(final, '{:.1f}')} of "
+        f"{runs[0]['max_fitness']:.1f}; wall_s {span(wall, '{:.1f}')} per run.",
         "",
     ]
     lines += module_table(name, runs)
@@ -236,63 +210,6 @@ def experiment_section(name: str, runs: list[dict], img_dir: Path, doc_dir: Path
             lines.append(f"![{name} {fig[:-4]} (seed {median_run['seed']})]({dst.relative_to(doc_dir).as_posix()})")
     lines.append("")
     return lines
-
-
-def run_gait(run: dict) -> tuple[dict | None, bool]:
-    """The gait report of a run's best network and whether it was recomputed (5.4, 6.2, 6.3).
-
-    The summary's ``gait`` where it has one; else, for a step-counting legged
-    body (its recorded description names legs and a contact band), the report
-    (``Body.report``) of the network in ``network.json`` simulated again on that
-    body.  (None, False) without one.
-    """
-    if "gait" in run:
-        return run["gait"], False
-    path = run["_dir"] / "network.json"
-    if not path.exists():
-        return None, False
-    from torchgrow.bodies import BODIES, make_body
-    from torchgrow.engine import simulate_network
-    from torchgrow.io import load_network
-
-    network, data = load_network(path)
-    info = data.get("body") or {}
-    if info.get("name") not in BODIES or "legs" not in info or "contact" not in info:
-        return None, False
-    body = make_body(info["name"], **info.get("settings", {}))
-    sim = simulate_network(network, body)
-    gait = sim.report(body)
-    return (gait, True) if gait else (None, False)
-
-
-def stride_lines(runs: list[dict], median_run: dict) -> list[str]:
-    """Stride or shuffle (``torchgrow.bodies.gait``): how many seeds stride, the mean strokes, the median run's gait.
-
-    Only for runs whose gait reports say it (``word``); empty otherwise.
-    """
-    found = [(r, *run_gait(r)) for r in runs]
-    legged = [(r, g, again) for r, g, again in found if g and "word" in g]
-    if not legged:
-        return []
-    strides = sum(g["word"] == "stride" for _, g, _ in legged)
-    strokes = [g["mean_stroke"] for _, g, _ in legged]
-    line = (
-        f"Gait: stride in {strides} of {len(legged)} seeds (a mean stroke below 5 positions is a shuffle); "
-        f"mean stroke {_span(strokes, '{:.1f}')} positions."
-    )
-    median = next((g for r, g, _ in legged if r is median_run), None)
-    if median is not None:
-        legs, duty = "/".join(median["duty_factor"]), "/".join(f"{d:.2f}" for d in median["duty_factor"].values())
-        offset = median.get("phase_offset")
-        phase = "" if offset is None else f", phase offset {offset:.2f}"
-        line += (
-            f" Median run (seed {median_run['seed']}): {median['word']}, mean stroke {median['mean_stroke']:g} "
-            f"positions, duty factor {legs} {duty}{phase}."
-        )
-    again = [str(r["seed"]) for r, _, recomputed in legged if recomputed]
-    if again:
-        line += f" Recomputed from the network files of seeds {', '.join(again)} (summaries without `gait`)."
-    return [line, ""]
 
 
 def gait_rows(run_dir: Path) -> list[tuple[str, dict[str, float]]]:

@@ -7,6 +7,7 @@ import json
 from pathlib import Path
 
 from torchgrow.cli.run_notes import es_line, placement_line
+from torchgrow.report.strides import run_gait
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -215,13 +216,13 @@ def test_an_old_summary_without_gait_gets_it_from_its_network_file(tmp_path, mon
     (run_dir / "summary.json").write_text(json.dumps(summary))  # as a run written before the gait metrics
     mod = _results_module()
     run = mod._runs(run_dir.parent)[0]
-    assert mod.run_gait(run) == (recorded, True)
+    assert run_gait(run) == (recorded, True)
     line = next(x for x in mod.stride_lines([run], run) if x.startswith("Gait: "))
     assert f"mean stroke {recorded['mean_stroke']:g} positions" in line
     assert line.endswith("Recomputed from the network files of seeds 0 (summaries without `gait`).")
-    assert mod.run_gait({**run, "gait": {"word": "stride"}}) == ({"word": "stride"}, False)
+    assert run_gait({**run, "gait": {"word": "stride"}}) == ({"word": "stride"}, False)
     (run_dir / "network.json").unlink()
-    assert mod.run_gait(run) == (None, False) and mod.stride_lines([run], run) == []
+    assert run_gait(run) == (None, False) and mod.stride_lines([run], run) == []
 
 
 def test_fitness_after_each_module_stands_beside_the_thesis_figures(tmp_path):
