@@ -28,6 +28,8 @@ growth:
   module_patience: null     # stop a module after this many generations without gain
   restarts: 0               # start a stalled module's ES afresh this many more times (keeps the best)
   listen_first: false       # true: a stage's first module drives no earlier neuron (8.3; for new actuators, 7.3)
+  full_sensors: false       # true: the first module hears every sensor through fixed connections (8.2)
+  hear_sensors: false       # true: every later module may hear the sensors, whatever the placement (8.2)
 
 hydra:
   output_subdir: null   # torchgrow writes .hydra/ itself once the run is accepted: a refused run touches nothing

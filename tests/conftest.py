@@ -8,9 +8,8 @@ import pytest
 import torch
 from omegaconf import OmegaConf
 
-from torchgrow.checkpoint import _state_from_dict, _state_to_dict
 from torchgrow.config import validate
-from torchgrow.growth import grow_network
+from torchgrow.growth import GrowthState, Hooks, grow_network
 
 torch.set_num_threads(min(2, torch.get_num_threads()))
 
@@ -54,11 +53,11 @@ def grow_and_resume(settings, when):
     def on_checkpoint(state, generator):
         if not saved and when(state):
             buf = io.BytesIO()
-            torch.save({"state": _state_to_dict(state), "rng": generator.get_state()}, buf)
+            torch.save({"state": state.to_dict(), "rng": generator.get_state()}, buf)
             saved.append(buf.getvalue())
 
-    full = grow_network(settings, on_checkpoint=on_checkpoint, checkpoint_every=1)
+    full = grow_network(settings, observers=[Hooks(checkpoint=on_checkpoint)], checkpoint_every=1)
     assert saved, "no checkpoint was taken where the test wanted one"
     data = torch.load(io.BytesIO(saved[0]), weights_only=True)
-    resumed = grow_network(settings, resume=(_state_from_dict(data["state"], "cpu"), data["rng"]))
+    resumed = grow_network(settings, resume=(GrowthState.from_dict(data["state"], "cpu"), data["rng"]))
     return full, resumed

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 from omegaconf import OmegaConf
 
@@ -146,3 +148,17 @@ def test_schema_errors_from_the_command_line(override, message, tmp_path):
 def test_checkpoint_group_values_are_checked():
     with pytest.raises(ConfigError, match="checkpoint.keep=0: must be >= 1"):
         validate(OmegaConf.create(tiny_config(checkpoint={"every": 1, "keep": 0})))
+
+
+def test_conf_config_yaml_states_the_dataclasses_own_defaults():
+    """conf/config.yaml lists every growth and checkpoint key with the default its dataclass owns (issue 16)."""
+    from dataclasses import fields
+
+    from torchgrow.plan import CheckpointPlan, GrowthPlan
+
+    conf = OmegaConf.load(Path(__file__).resolve().parents[1] / "conf" / "config.yaml")
+    for group, cls in (("growth", GrowthPlan), ("checkpoint", CheckpointPlan)):
+        stated = OmegaConf.to_container(conf[group])
+        own = {f.name: f.default for f in fields(cls)}
+        own = {k: list(v) if isinstance(v, tuple) else v for k, v in own.items()}
+        assert stated == own, group

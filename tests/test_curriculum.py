@@ -13,7 +13,7 @@ from omegaconf import OmegaConf
 import torchgrow.config  # noqa: F401 -- registers the config schemas
 from tests.conftest import grow_and_resume, tiny_config
 from torchgrow.config import ConfigError, validate
-from torchgrow.growth import grow_network
+from torchgrow.growth import Hooks, grow_network
 from torchgrow.io import network_to_dict
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
@@ -41,7 +41,7 @@ def test_two_stage_curriculum_carries_the_frozen_network_and_wires_the_new_actua
         if record.stage == 0:
             stage_one[:] = [_snap(m) for m in network.growth_modules]
 
-    result = grow_network(settings, on_module=on_module)
+    result = grow_network(settings, observers=[Hooks(module_finished=on_module)])
     net = result.network
     assert [s.name for s in result.stages] == ["walk_1dof", "walk_2dof"]
     assert [m.stage for m in result.modules] == [0, 0, 1, 1]
@@ -120,7 +120,10 @@ def test_every_experiment_config_composes_and_grows_on_a_tiny_budget(name):
 def test_a_stage_may_run_its_own_es_merged_onto_the_runs():
     stages = [TWO_STAGES[0], {**TWO_STAGES[1], "es": {"lam": 20, "sigma": 0.5, "ties": "children"}}]
     settings = _settings(stages)
-    assert settings.stages[0].es is None and settings.for_stage(0).es == settings.es
+    run_es = settings.stages[0].es  # a stage without an es of its own carries the run's, resolved
+    assert (run_es.mu, run_es.lam, run_es.sigma) == (10, 40, 0.05) and settings.for_stage(1).stages[
+        0
+    ].es is settings.stages[1].es
     own = settings.for_stage(1).es
     assert (own.mu, own.lam, own.sigma, own.ties) == (10, 20, 0.5, "children")  # mu from the run's es
     result = grow_network(settings)

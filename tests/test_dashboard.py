@@ -9,7 +9,7 @@ from tensorboard.plugins.hparams import plugin_data_pb2
 from torchgrow.dashboard import Dashboard, hparam_values, key_hparams
 from torchgrow.engine import simulate_network
 from torchgrow.figures import body_legs_figure
-from torchgrow.growth import grow_network
+from torchgrow.growth import Hooks, grow_network
 
 SCALARS = {
     "fitness/best",
@@ -38,7 +38,7 @@ def logged(tmp_path_factory):
         sim = simulate_network(network, settings.body)
         dash.module(record, network, body_legs_figure(settings.body, sim.positions[:, 0], title="legs"))
 
-    result = grow_network(settings, on_generation=dash.generation, on_module=on_module)
+    result = grow_network(settings, observers=[Hooks(generation=dash.generation, module_finished=on_module)])
     dash.close(
         hparams=config,
         metrics={"final/best_fitness": result.best_fitness, "final/neurons": result.network.n_neurons},

@@ -8,8 +8,9 @@ import torch
 from matplotlib.patches import Circle, FancyArrowPatch
 
 from tests.golden.thesis_network import thesis_network
-from torchgrow.bodies import Biped, Quadruped
+from torchgrow.bodies import Biped, DualGaitBody, Quadruped, VisionBody
 from torchgrow.figures import (
+    body_figure,
     body_legs_figure,
     fitness_per_module_figure,
     leg_trace_figure,
@@ -63,6 +64,38 @@ def test_leg_trace_colours_the_legs_by_gait_group_and_names_the_groups():
     style = {line.get_label(): line.get_linestyle() for line in main.lines}
     assert colour["FL leg"] == colour["RR leg"] != colour["FR leg"] == colour["RL leg"]
     assert style["FL leg"] != style["RR leg"] and style["FR leg"] != style["RL leg"]
+
+
+def test_a_vision_candidate_is_drawn_as_its_patterns_and_leg_patterns_by_dispatch_on_the_body():
+    body = VisionBody(grid=3, present="all")
+    fired = torch.tensor([[[1.0, 0.0, 1.0, 0.0], [1.0, 1.0, 1.0, 1.0], [1.0, 1.0, 1.0, 1.0], [0.0, 0.0, 0.0, 0.0]]])
+    fig = body_legs_figure(body, fired, title="stage 2")
+    assert len(fig.axes) == 2 * len(body.patterns) and fig.get_suptitle() == "stage 2"
+    assert [ax.get_title() for ax in fig.axes[:4]] == ["go right", "go left", "go forward", "retreat"]
+    assert [ax.get_title() for ax in fig.axes[4:]] == ["1010: correct", "0101: wrong", "1111: correct", "0000: correct"]
+    assert body.figure(fired) is None  # the body draws nothing itself: the figures dispatch on it
+
+
+def test_a_body_registered_nowhere_is_asked_its_own_figure_hook_and_none_means_the_leg_trace():
+    class Drawn(Biped):
+        def figure(self, positions: torch.Tensor, title: str = "") -> object:
+            return ("own figure", title)
+
+    assert body_figure(Drawn(actuator=50), torch.zeros(20, 2), title="t") == ("own figure", "t")
+    assert body_legs_figure(Drawn(actuator=50), torch.zeros(20, 2), title="t") == ("own figure", "t")
+    assert body_figure(Biped(actuator=50), torch.zeros(20, 2)) is None
+    dual = DualGaitBody()
+    fig = body_legs_figure(dual, torch.zeros(20, 2, 2), title="dual")
+    assert [ax.get_title() for ax in fig.axes] == [f"switch: {g}" for g in dual.gaits]
+
+
+def test_every_figure_name_of_the_old_module_is_importable_from_the_package():
+    import torchgrow.figures as figures
+
+    old = {"LEG_NAMES", "ZOOM", "leg_trace_figure", "body_legs_figure", "fitness_per_module_figure"}
+    old |= {"network_graph_figure", "sweep_figure", "gait_panels_figure", "relay_figure", "vision_figure"}
+    assert old | {"save_figure", "body_figure"} == set(figures.__all__)
+    assert all(callable(getattr(figures, name)) for name in figures.__all__ if name.islower())
 
 
 def test_fitness_per_module_marks_discarded_modules_and_the_maximum():

@@ -17,7 +17,7 @@ def _snapshot(module: GrowthModule) -> dict[str, torch.Tensor]:
 
 @pytest.mark.parametrize("placement", ["free", "rear", "front"])
 def test_frozen_modules_stay_bit_identical_through_later_growth(placement, tiny_settings):
-    from torchgrow.growth import grow_network
+    from torchgrow.growth import Hooks, grow_network
 
     snaps: list[dict[str, torch.Tensor]] = []
     mids: list[list[dict[str, torch.Tensor]]] = []
@@ -26,7 +26,7 @@ def test_frozen_modules_stay_bit_identical_through_later_growth(placement, tiny_
         mids.append([_snapshot(m) for m in network.growth_modules])
 
     settings = tiny_settings(**{"placement.name": placement, "growth.module_sizes": [2, 2, 3, 2]})
-    result = grow_network(settings, on_module=on_module)
+    result = grow_network(settings, observers=[Hooks(module_finished=on_module)])
     snaps = [_snapshot(m) for m in result.network.growth_modules]
     assert len(result.network.growth_modules) >= 2
     for later in mids:

@@ -13,7 +13,7 @@ from torchgrow.bodies import LeggedBody
 from torchgrow.config import validate
 from torchgrow.engine import network_candidates, run_network, simulate_network
 from torchgrow.genome import GenomeSpec, Population
-from torchgrow.growth import grow_network
+from torchgrow.growth import Hooks, grow_network
 from torchgrow.io import network_from_dict, network_to_dict
 from torchgrow.network import ModularNetwork
 from torchgrow.placement import Placement
@@ -94,7 +94,9 @@ def test_a_copies_stage_starts_from_two_copies_whose_legs_are_the_biped_legs():
     ]
     settings = validate(OmegaConf.create(cfg))
     snaps = []
-    result = grow_network(settings, on_module=lambda rec, net: snaps.append(network_to_dict(net)))
+    result = grow_network(
+        settings, observers=[Hooks(module_finished=lambda rec, net: snaps.append(network_to_dict(net)))]
+    )
     net = result.network
     assert net.module_sizes[:2] == [2, 2] and net.outputs == [0, 2]
     assert json.dumps(snaps[0]["modules"][0]["neurons"]) == json.dumps(network_to_dict(net)["modules"][0]["neurons"])

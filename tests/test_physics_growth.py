@@ -15,7 +15,7 @@ pytest.importorskip("mujoco")
 
 from tests.conftest import grow_and_resume  # noqa: E402
 from torchgrow.config import validate  # noqa: E402
-from torchgrow.growth import grow_network  # noqa: E402
+from torchgrow.growth import Hooks, grow_network  # noqa: E402
 from torchgrow.io import network_to_json  # noqa: E402
 from torchgrow.run import grow  # noqa: E402
 
@@ -69,7 +69,7 @@ def test_the_2dof_stage_keeps_the_stage_1_modules_bit_identical_and_wires_the_li
                 {i: {k: v.clone() for k, v in m.state_dict().items()} for i, m in enumerate(network.growth_modules)}
             )
 
-    result = grow_network(settings, on_module=on_module)
+    result = grow_network(settings, observers=[Hooks(module_finished=on_module)])
     first = len(snaps)
     assert first >= 1 and len(result.stages) == 2
     for i, snap in snaps.items():

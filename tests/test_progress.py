@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import io
+from types import SimpleNamespace
+
+import torch
 
 from torchgrow.growth import ModuleRecord
 from torchgrow.progress import Progress, module_line
@@ -21,12 +24,17 @@ RECORDS = [
 ]
 
 
+def _es(best: float) -> SimpleNamespace:
+    """What ``Progress.generation`` reads of an ES state: its best fitness."""
+    return SimpleNamespace(best_fitness=best)
+
+
 def _drive(progress: Progress) -> None:
     for record in RECORDS:
-        progress.module_start(record.index, record.size, generations=50)
+        progress.module_started(record.index, record.size, generations=50)
         for gen in range(record.generations):
-            progress.generation(gen, best=400.0 + gen, mean=123.456, evals_per_s=4321.0)
-        progress.module_end(record)
+            progress.generation(gen, gen, _es(400.0 + gen), torch.full((4,), 123.456), 4321.0)
+        progress.module_finished(record, None)
     progress.close()
 
 
@@ -60,6 +68,6 @@ def test_terminal_shows_a_live_bar_with_generation_best_mean_and_rate_then_the_m
 def test_a_generation_before_any_module_start_still_reports():
     out = Terminal()
     progress = Progress(quiet=False, stream=out, max_fitness=10)
-    progress.generation(3, best=5.0, mean=1.0, evals_per_s=10.0)
+    progress.generation(3, 3, _es(5.0), torch.ones(4), 10.0)
     progress.close()
     assert "best 5 / 10" in out.getvalue()

@@ -3,8 +3,10 @@
 Each experiment config grows over seeds 0..4; the median final-stage best
 fitness must reach 95% of the body's maximum and at least the thesis' own
 figure where it gives one (scaled to our maximum where the thesis' maximum
-differed).  ``scripts/reproduce.py`` + ``scripts/results.py`` produce the same
-runs and the results page.
+differed): ``Claim.required`` of the claims table, ``torchgrow.report.claims``,
+which also names the stages the thesis mastered or stalled in.
+``scripts/reproduce.py`` + ``scripts/results.py`` produce the same runs and
+the results page.
 """
 
 from __future__ import annotations
@@ -19,23 +21,19 @@ import torchgrow.config  # noqa: F401 -- registers the config schemas
 from torchgrow.config import validate
 from torchgrow.engine import simulate_network
 from torchgrow.growth import at_maximum, grow_network
+from torchgrow.report.claims import claim
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
 EXPERIMENTS = sorted(p.stem for p in (CONF / "experiment").glob("*.yaml") if not p.stem.startswith("mujoco_"))
 """The physics experiments have no maximum: docs/physics.md measures them against their peers."""
-THESIS_FIGURE = {  # absolute, or share of max
-    "biped_walk": 440.0,
-    "biped_walk_mmm_1": 377.0,  # 6.2, Fig. 6-3: six modules, under the knee-lock reset
-    "biped_walk_mmm_2": 396.0,  # 6.2, Fig. 6-4
-    "placement_rear_then_front": 450.0 / 480.0,
-    "integration": 1997.0,
-}
-EVERY_STAGE = {"vision", "vision_sadm_drift"}  # 8.2: every pattern of every stage mastered (median)
+EVERY_STAGE = {n for n in EXPERIMENTS if claim(n) and claim(n).every_stage}  # 8.2: every stage mastered (median)
+EVERY_STAGE.add("vision_sadm_drift")  # ours: the drift search does not stall where the thesis' SADM did
 SHARE = {"biped_walk_mmm_1": 0.0, "biped_walk_mmm_2": 0.0}  # the thesis' figures are the target (Figs. 6-3, 6-4)
 SHARE.update(dict.fromkeys(("biped_walk_stride", "quadruped_trot_stride", "biped_2dof_stride"), 0.90))  # issue 15
 STRIDE_EVERY_SEED = {"biped_walk_stride", "quadruped_trot_stride", "biped_2dof_stride"}  # issue 15
 STRIDE_BEST = {"biped_walk_mmm_1", "biped_walk_mmm_2"}  # issue 15: the best gait classed a stride
-STALLS = {"vision_sadm": 1}  # 8.2: SADM masters stage 1 but stalls in stage 2 (index 1), the thesis' finding
+STALLS = {n: claim(n).stalls for n in EXPERIMENTS if claim(n) and claim(n).stalls is not None}
+"""8.2: SADM masters stage 1 but stalls in stage 2 (index 1), the thesis' finding (torchgrow.report.claims)."""
 
 
 def _grow(name: str, seed: int):
@@ -77,9 +75,10 @@ def test_experiment_reaches_95_percent_of_its_maximum(name):
         assert [_gait_word(name, r) for r in results] == ["stride"] * 5, f"{name}: a seed shuffles"
     if name in STRIDE_BEST:
         assert _gait_word(name, max(results, key=lambda r: r.best_fitness)) == "stride", f"{name}: best shuffles"
-    figure = THESIS_FIGURE.get(name)
+    thesis = claim(name)
+    figure = thesis.required(top) if thesis else None
     if figure is not None:
-        assert best >= (figure if figure > 1 else figure * top), f"{name}: median {best} below the thesis' {figure}"
+        assert best >= figure, f"{name}: median {best} below the thesis' {figure:g} ({thesis.where})"
 
 
 @pytest.mark.slow

@@ -1,4 +1,4 @@
-"""scripts/results.py builds the results page from run summaries (issue: bodies and deconstraint, item 5)."""
+"""The results page built from run summaries (torchgrow/report/, thesis 6.2-8.3); scripts/results.py wraps it."""
 
 from __future__ import annotations
 
@@ -6,13 +6,20 @@ import importlib.util
 import json
 from pathlib import Path
 
-from torchgrow.cli.run_notes import es_line, placement_line
-from torchgrow.report.strides import run_gait
+import pytest
+
+from torchgrow.physics_report import physics_block
+from torchgrow.report.baselines import baselines_section
+from torchgrow.report.experiments import experiment_section, load_runs
+from torchgrow.report.legs import stage_legs
+from torchgrow.report.modules import module_table
+from torchgrow.report.notes import es_line, placement_line
+from torchgrow.report.strides import run_gait, stride_lines
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def _results_module():
+def _script():
     spec = importlib.util.spec_from_file_location("results_script", ROOT / "scripts" / "results.py")
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
@@ -40,8 +47,8 @@ def test_page_counts_runs_at_a_fractional_maximum_and_names_the_es(tmp_path):
     bests = [454.6666564941406, 454.3333435058594, 327.0]  # the first is the maximum in float32
     for seed, best in enumerate(bests):
         _run(tmp_path / "runs" / "quadruped_trot" / f"seed{seed}", seed, best, top, 0.5)
-    lines = _results_module().experiment_section(
-        "quadruped_trot", _results_module()._runs(tmp_path / "runs" / "quadruped_trot"), tmp_path / "img", tmp_path
+    lines = experiment_section(
+        "quadruped_trot", load_runs(tmp_path / "runs" / "quadruped_trot"), tmp_path / "img", tmp_path
     )
     row = next(line for line in lines if line.startswith("| main |"))
     cells = [c.strip() for c in row.strip("|").split("|")]
@@ -60,7 +67,7 @@ def test_page_copies_each_comparison_table_beside_the_thesis_claim(tmp_path):
     (compare / "compare.png").write_bytes(b"png")
     doc_dir = tmp_path / "docs"
     doc_dir.mkdir()
-    lines = _results_module().baselines_section(tmp_path / "compare", doc_dir)
+    lines = baselines_section(tmp_path / "compare", doc_dir)
     assert lines[0].startswith("## Baselines")
     assert "### `biped_walk`" in lines and any("McMinn's fixed network needed 1000" in line for line in lines)
     assert "biped walk; budget 92100 evaluations per run." in lines
@@ -71,7 +78,7 @@ def test_page_copies_each_comparison_table_beside_the_thesis_claim(tmp_path):
         "| neat | 253.0 |",
     ]
     assert "![biped_walk comparison](../compare/biped_walk/compare.png)" in lines
-    assert _results_module().baselines_section(tmp_path / "nothing", doc_dir) == []
+    assert baselines_section(tmp_path / "nothing", doc_dir) == []
 
 
 def test_es_line_names_a_stage_that_runs_its_own_es(tmp_path):
@@ -139,12 +146,12 @@ def test_stage_legs_draws_each_earlier_stage_of_a_real_curriculum_run(tmp_path):
     summary = grow(OmegaConf.create(cfg), run_dir)
     (run_dir / ".hydra").mkdir()
     OmegaConf.save(OmegaConf.create(cfg), run_dir / ".hydra" / "config.yaml")
-    run = _results_module()._runs(run_dir.parent)[0]
-    lines = _results_module().stage_legs("biped_2dof", run, tmp_path / "docs" / "img", tmp_path / "docs")
+    run = load_runs(run_dir.parent)[0]
+    lines = stage_legs("biped_2dof", run, tmp_path / "docs" / "img", tmp_path / "docs")
     assert lines == ["![biped_2dof legs, stage walk_1dof (seed 0)](img/biped_2dof_legs_walk_1dof.png)"]
     assert (tmp_path / "docs" / "img" / "biped_2dof_legs_walk_1dof.png").stat().st_size > 0
     run["stages"][0]["best_fitness"] = summary["stages"][0]["best_fitness"] + 1  # not the network stage 1 left
-    assert _results_module().stage_legs("biped_2dof", run, tmp_path / "docs" / "img", tmp_path / "docs") == []
+    assert stage_legs("biped_2dof", run, tmp_path / "docs" / "img", tmp_path / "docs") == []
 
 
 def test_a_physics_experiment_gets_its_metres_table_not_a_share_of_a_maximum(tmp_path):
@@ -164,8 +171,7 @@ def test_a_physics_experiment_gets_its_metres_table_not_a_share_of_a_maximum(tmp
             "gait": {"speed_m_s": best / 5, "flipped": False, "strokes": {"FL": 3}, "mean_stroke": 40, "strides": True},
         }
         (d / "summary.json").write_text(json.dumps(summary))
-    mod = _results_module()
-    lines = mod.experiment_section("mujoco_trot", mod._runs(tmp_path / "runs" / "mujoco_trot"), tmp_path, tmp_path)
+    lines = experiment_section("mujoco_trot", load_runs(tmp_path / "runs" / "mujoco_trot"), tmp_path, tmp_path)
     text = "\n".join(lines)
     assert "| 0 | 0.500 |" in text and "| 1 | 0.800 |" in text and "% of max" not in text
 
@@ -188,8 +194,7 @@ def test_a_legged_experiment_says_how_many_seeds_stride_and_the_median_runs_gait
         _run(d, seed, best, 454.0, 0.5)
         summary = json.loads((d / "summary.json").read_text())
         (d / "summary.json").write_text(json.dumps({**summary, "gait": gait}))
-    mod = _results_module()
-    lines = mod.experiment_section("biped_walk", mod._runs(tmp_path / "runs" / "biped_walk"), tmp_path, tmp_path)
+    lines = experiment_section("biped_walk", load_runs(tmp_path / "runs" / "biped_walk"), tmp_path, tmp_path)
     line = next(x for x in lines if x.startswith("Gait: "))
     assert line == (
         "Gait: stride in 2 of 3 seeds (a mean stroke below 5 positions is a shuffle); mean stroke 31.2 (1.0-40.0) "
@@ -214,34 +219,32 @@ def test_an_old_summary_without_gait_gets_it_from_its_network_file(tmp_path, mon
     summary = grow(OmegaConf.create(tiny_config(**{"growth.module_sizes": [2]})), run_dir)
     recorded = summary.pop("gait")
     (run_dir / "summary.json").write_text(json.dumps(summary))  # as a run written before the gait metrics
-    mod = _results_module()
-    run = mod._runs(run_dir.parent)[0]
+    run = load_runs(run_dir.parent)[0]
     assert run_gait(run) == (recorded, True)
-    line = next(x for x in mod.stride_lines([run], run) if x.startswith("Gait: "))
+    line = next(x for x in stride_lines([run], run) if x.startswith("Gait: "))
     assert f"mean stroke {recorded['mean_stroke']:g} positions" in line
     assert line.endswith("Recomputed from the network files of seeds 0 (summaries without `gait`).")
     assert run_gait({**run, "gait": {"word": "stride"}}) == ({"word": "stride"}, False)
     (run_dir / "network.json").unlink()
-    assert run_gait(run) == (None, False) and mod.stride_lines([run], run) == []
+    assert run_gait(run) == (None, False) and stride_lines([run], run) == []
 
 
 def test_fitness_after_each_module_stands_beside_the_thesis_figures(tmp_path):
-    mod = _results_module()
     runs = [{"module_fitness": [338.0, 344.0, 357.0]}, {"module_fitness": [342.0, 360.0]}, {"module_fitness": [300.0]}]
-    lines = mod.module_table("biped_walk_mmm_1", runs)
+    lines = module_table("biped_walk_mmm_1", runs)
     rows = [line for line in lines if line.startswith("| ") and line[2].isdigit()]
     assert rows == [
         "| 1 | 338 (300-342) | 3 | 341 |",  # the thesis' 341 after module 1 (6.2, Fig. 6-3)
         "| 2 | 352 (344-360) | 2 |  |",
         "| 3 | 357 (357-357) | 1 | 373 |",
     ]
-    assert mod.module_table("biped_walk_mmm_1", [{"module_fitness": [1.0]}]) == []  # one module: no table
+    assert module_table("biped_walk_mmm_1", [{"module_fitness": [1.0]}]) == []  # one module: no table
 
 
 def test_a_strides_block_is_written_into_the_page_and_kept_when_the_page_is_regenerated(tmp_path, monkeypatch):
     import sys
 
-    mod = _results_module()
+    mod = _script()
     page = tmp_path / "results.md"
     page.write_text("# Results\n\nby hand\n")
     _run(tmp_path / "strides" / "biped_walk_stride" / "seed0", 0, 330.0, 347.0, 0.5)
@@ -250,10 +253,21 @@ def test_a_strides_block_is_written_into_the_page_and_kept_when_the_page_is_rege
     mod.main()
     text = page.read_text()
     assert text.startswith("# Results\n\nby hand\n") and "### `biped_walk_stride`" in text
-    block = mod.physics_block(text, "strides")
+    block = physics_block(text, "strides")
     _run(tmp_path / "main" / "biped_walk" / "seed0", 0, 454.0, 454.0, 0.05)
     base = ["results.py", str(tmp_path / "main"), "--doc", str(page), "--img", str(tmp_path / "img")]
     monkeypatch.setattr(sys, "argv", [*base, "--preamble", str(tmp_path / "none.md")])
     mod.main()
     text = page.read_text()
-    assert "### `biped_walk`" in text and mod.physics_block(text, "strides") == block and "by hand" not in text
+    assert "### `biped_walk`" in text and physics_block(text, "strides") == block and "by hand" not in text
+
+
+def test_the_script_is_a_thin_wrapper_that_shows_its_usage(capsys, monkeypatch):
+    import sys
+
+    monkeypatch.setattr(sys, "argv", ["results.py", "--help"])
+    with pytest.raises(SystemExit) as done:
+        _script().main()
+    assert done.value.code == 0
+    out = capsys.readouterr().out
+    assert out.startswith("usage: results.py [-h]") and "--block {strides}" in out and "RUNS" in out.upper()

@@ -9,9 +9,8 @@ import torch
 from omegaconf import OmegaConf
 
 from tests.conftest import tiny_config
-from torchgrow.checkpoint import _state_from_dict, _state_to_dict
 from torchgrow.config import ConfigError, validate
-from torchgrow.growth import grow_network
+from torchgrow.growth import GrowthState, grow_network
 from torchgrow.io import load_network, network_to_dict, save_network
 from torchgrow.run import grow
 
@@ -49,7 +48,7 @@ def test_the_run_writes_each_part_and_a_checkpoint_carries_them(tmp_path):
     assert len(summary["stages"]) == 2 and summary["body"]["name"] == "vision"
     assert (tmp_path / "legs.png").exists()
     state = grow_network(validate(OmegaConf.create(_vision(**{"growth.generations": 0}))))
-    again = _state_from_dict(_state_to_dict(state), "cpu")
+    again = GrowthState.from_dict(state.to_dict(), "cpu")
     assert json.dumps(network_to_dict(again.parts["1x1"])) == json.dumps(network_to_dict(state.parts["1x1"]))
 
 

@@ -6,11 +6,11 @@ only the newest evolved by a (mu + lambda) ES, earlier ones frozen.
 """
 
 from torchgrow.bodies import BODIES, Biped, Body, make_body
-from torchgrow.config import ConfigError, Settings, validate
+from torchgrow.config import ConfigError, Settings, Stage, validate
 from torchgrow.engine import FitnessError, evaluate, simulate, simulate_network
 from torchgrow.es import ESState, MuPlusLambda
 from torchgrow.genome import GenomeSpec, Population
-from torchgrow.growth import GrowthResult, grow_network
+from torchgrow.growth import GrowthObserver, GrowthState, Hooks, grow_network
 from torchgrow.io import NetworkFileError, load_network, save_network
 from torchgrow.module import GrowthModule
 from torchgrow.network import ModularNetwork
@@ -31,13 +31,16 @@ __all__ = [
     "FitnessError",
     "GenomeSpec",
     "GrowthModule",
-    "GrowthResult",
+    "GrowthObserver",
+    "GrowthState",
+    "Hooks",
     "ModularNetwork",
     "MuPlusLambda",
     "NetworkFileError",
     "Placement",
     "Population",
     "Settings",
+    "Stage",
     "evaluate",
     "get_neuron",
     "grow",

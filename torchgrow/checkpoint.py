@@ -19,6 +19,7 @@ from __future__ import annotations
 import io
 import os
 import signal
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -26,10 +27,7 @@ from typing import Any
 import torch
 
 from torchgrow.atomic import fsync_dir
-from torchgrow.es import ESState
-from torchgrow.genome import Population
-from torchgrow.growth import GrowthState, ModuleProgress, ModuleRecord, StageRecord, records_as_dicts
-from torchgrow.io import network_from_dict, network_to_dict
+from torchgrow.growth import GrowthObserver, GrowthState
 
 CHECKPOINT_VERSION = 1
 
@@ -49,92 +47,24 @@ class Checkpoint:
     sequence: int
 
 
-def _elite_to_dict(es: ESState) -> dict[str, Any]:
-    return {
-        "real": es.parents.real.cpu(),
-        "status": es.parents.status.cpu(),
-        "fitness": es.fitness.cpu(),
-        "es_generation": es.generation,
-    }
+class Checkpointer(GrowthObserver):
+    """Writes a run's checkpoints into ``<run_dir>/checkpoints`` and prunes old ones.
 
+    As a growth observer it saves at every ``checkpoint`` event of the loop;
+    ``flush`` (the dashboard's writer's) is called first, so the recorded
+    event-file sizes are current.
+    """
 
-def _elite_from_dict(data: dict[str, Any], device: str) -> ESState:
-    population = Population(data["real"].to(device), data["status"].to(device))
-    return ESState(population, data["fitness"].to(device), data["es_generation"])
-
-
-def _state_to_dict(state: GrowthState) -> dict[str, Any]:
-    cur = state.current
-    current = None
-    if cur is not None:
-        current = {
-            "index": cur.index,
-            "size": cur.size,
-            "generations": cur.generations,
-            "evaluations": cur.evaluations,
-            "stale": cur.stale,
-            "best": cur.best,
-            "wall_s": cur.wall_s,
-            **_elite_to_dict(cur.es),
-            "attempt": cur.attempt,
-            "attempt_start": cur.attempt_start,
-            "held": None if cur.held is None else _elite_to_dict(cur.held),
-        }
-    return {
-        "network": network_to_dict(state.network),
-        "max_fitness": state.max_fitness,
-        "modules": records_as_dicts(state.modules),
-        "best_fitness": state.best_fitness,
-        "generations": state.generations,
-        "evaluations": state.evaluations,
-        "no_gain": state.no_gain,
-        "done": state.done,
-        "wall_s": state.wall_s,
-        "current": current,
-        "stage": state.stage,
-        "stages": records_as_dicts(state.stages),
-        "parts": {name: network_to_dict(net) for name, net in state.parts.items()},
-    }
-
-
-def _state_from_dict(data: dict[str, Any], device: str) -> GrowthState:
-    state = GrowthState(
-        network=network_from_dict(data["network"], source="checkpoint"),
-        max_fitness=data["max_fitness"],
-        modules=[ModuleRecord(**r) for r in data["modules"]],
-        best_fitness=data["best_fitness"],
-        generations=data["generations"],
-        evaluations=data["evaluations"],
-        no_gain=data["no_gain"],
-        done=data["done"],
-        wall_s=data["wall_s"],
-        stage=data["stage"],
-        stages=[StageRecord(**r) for r in data["stages"]],
-        parts={k: network_from_dict(v, source=f"checkpoint part {k}") for k, v in data.get("parts", {}).items()},
-    )
-    cur = data["current"]
-    if cur is not None:
-        held = cur.get("held")
-        state.current = ModuleProgress(
-            index=cur["index"],
-            size=cur["size"],
-            es=_elite_from_dict(cur, device),
-            generations=cur["generations"],
-            evaluations=cur["evaluations"],
-            stale=cur["stale"],
-            best=cur["best"],
-            wall_s=cur["wall_s"],
-            attempt=cur.get("attempt", 0),
-            attempt_start=cur.get("attempt_start", 0),
-            held=None if held is None else _elite_from_dict(held, device),
-        )
-    return state
-
-
-class Checkpointer:
-    """Writes a run's checkpoints into ``<run_dir>/checkpoints`` and prunes old ones."""
-
-    def __init__(self, run_dir: str | Path, *, config: dict[str, Any], keep: int = 3, start: int = 0) -> None:
+    def __init__(
+        self,
+        run_dir: str | Path,
+        *,
+        config: dict[str, Any],
+        keep: int = 3,
+        start: int = 0,
+        flush: Callable[[], None] | None = None,
+    ) -> None:
+        self.flush = flush
         self.dir = Path(run_dir) / "checkpoints"
         self.dir.mkdir(parents=True, exist_ok=True)
         self.config = config
@@ -142,6 +72,10 @@ class Checkpointer:
         self.sequence = start
         self.events_dir = Path(run_dir) / "tb"
         self._fault = _fault_at()
+
+    def checkpoint(self, state: GrowthState, generator: torch.Generator) -> None:
+        """The loop's checkpoint event: save one (``flush`` first)."""
+        self.save(state, generator, flush=self.flush)
 
     def save(self, state: GrowthState, generator: torch.Generator, flush: Any = None) -> Path:
         """Write one checkpoint of ``state`` (``flush()`` first makes the event files current)."""
@@ -152,7 +86,7 @@ class Checkpointer:
             "version": CHECKPOINT_VERSION,
             "sequence": self.sequence,
             "config": self.config,
-            "state": _state_to_dict(state),
+            "state": state.to_dict(),
             "rng": generator.get_state().cpu(),
             "events": event_sizes(self.events_dir),
         }
@@ -221,7 +155,7 @@ def load_latest(run_dir: str | Path, *, device: str | None = None) -> Checkpoint
                 raise CheckpointError(f"checkpoint version {data.get('version')!r}, expected {CHECKPOINT_VERSION}")
             dev = device or data["config"].get("device", "cpu")
             return Checkpoint(
-                _state_from_dict(data["state"], dev), data["rng"], data["config"], data["events"], data["sequence"]
+                GrowthState.from_dict(data["state"], dev), data["rng"], data["config"], data["events"], data["sequence"]
             )
         except Exception as err:  # a damaged file: fall back to the one before it
             errors.append(f"{path.name}: {err}")

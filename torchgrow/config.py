@@ -1,6 +1,10 @@
 """Config validation: turn a composed Hydra config into checked settings (thesis 5.3-5.6).
 
-Every value is checked before any work starts; a bad one raises ``ConfigError``
+Every value is checked before any work starts, and every stage is resolved
+here, once, into the frozen ``Stage`` objects of ``torchgrow.settings`` that
+every reader takes (no field is left to inherit); defaults are the dataclasses'
+own (``GrowthPlan``, ``CheckpointPlan``, ``MuPlusLambda``).  Every check that
+can fail, the module plan against the body included, runs here. a bad one raises ``ConfigError``
 whose message names the key, the value and what is allowed.  The groups are
 ``body`` (registry in ``torchgrow.bodies``), ``neuron`` (``torchgrow.neurons``:
 ``name`` plus an initial range per parameter, inside the parameter's bounds),
@@ -11,7 +15,7 @@ whose message names the key, the value and what is allowed.  The groups are
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Any
 
@@ -23,69 +27,13 @@ from torchgrow.es import TIES, MuPlusLambda
 from torchgrow.neurons import NEURONS, NeuronModel
 from torchgrow.placement import PLACEMENTS, Placement
 from torchgrow.plan import CheckpointPlan, GrowthPlan
+from torchgrow.settings import Settings, Stage
+
+__all__ = ["ConfigError", "Settings", "Stage", "validate"]
 
 
 class ConfigError(ValueError):
     """A config value is missing, unknown, of the wrong type or out of range."""
-
-
-@dataclass(frozen=True)
-class Stage:
-    """One stage of a deconstraint curriculum: a body, a placement and a module plan (5.5, 5.6).
-
-    ``isolated``: the stage grows a new controlling network (8.2: "a new
-    controlling network was evolved at each stage. Connections were not allowed
-    between the different stages"); the network grown so far is kept as a part,
-    under its last stage's name, for later bodies (8.3) and the run's files.
-    ``source``: the stage starts from this saved network file (frozen) instead of
-    an empty network (it needs ``isolated`` or to be the first stage).
-    ``copies``: the stage starts from this many copies of its starting network
-    (7.4, "copy and paste"); the actuators are the copies' outputs in order.
-    ``init_ranges``: the stage's own initial neuron parameter ranges (``neuron``
-    in the stage entry; the model stays the run's), or None for the run's.
-    ``es``: the stage's own ES (``es`` in the stage entry, merged onto the run's;
-    8.3 evolved its interface modules 1500 generations each), or None for the run's.
-    """
-
-    name: str
-    body: Body
-    placement: Placement
-    growth: GrowthPlan
-    isolated: bool = False
-    source: str | None = None
-    copies: int = 1
-    init_ranges: dict[str, tuple[float, float]] | None = None
-    es: MuPlusLambda | None = None
-
-
-@dataclass(frozen=True)
-class Settings:
-    """A validated run configuration with its objects built.
-
-    ``body``, ``placement`` and ``growth`` are those of the stage being grown;
-    ``stages`` is the whole curriculum (one stage when the config names none) and
-    ``for_stage(k)`` the settings of stage k.
-    """
-
-    body: Body
-    neuron: NeuronModel
-    init_ranges: dict[str, tuple[float, float]]
-    placement: Placement
-    es: MuPlusLambda
-    growth: GrowthPlan
-    seed: int
-    device: str
-    quiet: bool
-    checkpoint: CheckpointPlan = CheckpointPlan()
-    stages: tuple[Stage, ...] = ()
-    film: bool = True
-
-    def for_stage(self, index: int) -> Settings:
-        """The settings with stage ``index``'s body, placement, module plan, init ranges and ES."""
-        st = self.stages[index]
-        ranges = self.init_ranges if st.init_ranges is None else st.init_ranges
-        es = self.es if st.es is None else st.es
-        return replace(self, body=st.body, placement=st.placement, growth=st.growth, init_ranges=ranges, es=es)
 
 
 def _container(cfg: DictConfig | dict, key: str) -> dict[str, Any]:
@@ -161,15 +109,16 @@ def _neuron(data: dict[str, Any]) -> tuple[NeuronModel, dict[str, tuple[float, f
 def _es(data: dict[str, Any]) -> MuPlusLambda:
     allowed = {f.name for f in fields(MuPlusLambda)}
     _unknown("es", data, allowed)
-    mu = _int("es.mu", data.get("mu", 100), low=1)
-    lam = _int("es.lam", data.get("lam", 600), low=1)
+    d = _defaults(MuPlusLambda)
+    mu = _int("es.mu", data.get("mu", d["mu"]), low=1)
+    lam = _int("es.lam", data.get("lam", d["lam"]), low=1)
     probs = {
         k: _real(f"es.{k}", data[k], low=0.0, high=1.0)
         for k in ("crossover_p", "mutation_p", "status_flip_p", "status_init_p")
         if k in data
     }
-    sigma = _real("es.sigma", data.get("sigma", 0.05), low=0.0, high=math.inf)
-    ties = data.get("ties", "elders")
+    sigma = _real("es.sigma", data.get("sigma", d["sigma"]), low=0.0, high=math.inf)
+    ties = data.get("ties", d["ties"])
     if ties not in TIES:
         raise ConfigError(f"es.ties={ties!r}: expected one of {', '.join(TIES)} (who wins a tie in the selection)")
     return MuPlusLambda(mu=mu, lam=lam, sigma=sigma, ties=ties, **probs)
@@ -178,23 +127,19 @@ def _es(data: dict[str, Any]) -> MuPlusLambda:
 def _growth(data: dict[str, Any]) -> GrowthPlan:
     allowed = {f.name for f in fields(GrowthPlan)}
     _unknown("growth", data, allowed)
-    sizes = data.get("module_sizes", [2, 2, 3])
+    d = _defaults(GrowthPlan)
+    sizes = data.get("module_sizes", list(d["module_sizes"]))
     if not isinstance(sizes, list):
         raise ConfigError(f"growth.module_sizes={sizes!r}: expected a list of module sizes, e.g. [2, 2, 3]")
     for i, s in enumerate(sizes):
         _int(f"growth.module_sizes[{i}]", s, low=1)
-    return GrowthPlan(
-        module_sizes=tuple(sizes),
-        max_modules=_int("growth.max_modules", data.get("max_modules"), low=0, allow_none=True),
-        default_size=_int("growth.default_size", data.get("default_size", 2), low=1),
-        generations=_int("growth.generations", data.get("generations", 50), low=0),
-        patience=_int("growth.patience", data.get("patience", 2), low=1),
-        module_patience=_int("growth.module_patience", data.get("module_patience"), low=1, allow_none=True),
-        restarts=_int("growth.restarts", data.get("restarts", 0), low=0),
-        listen_first=_bool("growth.listen_first", data.get("listen_first", False)),
-        full_sensors=_bool("growth.full_sensors", data.get("full_sensors", False)),
-        hear_sensors=_bool("growth.hear_sensors", data.get("hear_sensors", False)),
-    )
+    ints = {"max_modules": 0, "default_size": 1, "generations": 0, "patience": 1, "module_patience": 1, "restarts": 0}
+    values: dict[str, Any] = {
+        k: _int(f"growth.{k}", data.get(k, d[k]), low=low, allow_none=d[k] is None) for k, low in ints.items()
+    }
+    for k in ("listen_first", "full_sensors", "hear_sensors"):
+        values[k] = _bool(f"growth.{k}", data.get(k, d[k]))
+    return GrowthPlan(module_sizes=tuple(sizes), **values)
 
 
 def _bool(key: str, value: Any) -> bool:
@@ -203,73 +148,89 @@ def _bool(key: str, value: Any) -> bool:
     return value
 
 
-def _stages(
-    cfg: DictConfig | dict,
-    *,
-    body_cfg: dict,
-    placement: str,
-    growth_cfg: dict,
-    neuron_cfg: dict,
-    es_cfg: dict | None = None,
-) -> tuple[Stage, ...]:
-    """The curriculum: ``stages`` entries merged onto the top-level body, placement and growth."""
+@dataclass(frozen=True)
+class _RunDefaults:
+    """What a stage entry inherits from the run: its body, placement, plan, neuron ranges and ES."""
+
+    body: dict[str, Any]
+    placement: str
+    growth: dict[str, Any]
+    neuron: dict[str, Any]
+    es_cfg: dict[str, Any]
+    es: MuPlusLambda
+    ranges: dict[str, tuple[float, float]]
+
+
+def _stages(cfg: DictConfig | dict, run: _RunDefaults) -> tuple[Stage, ...]:
+    """The curriculum: ``stages`` entries merged onto the run's body, placement, growth, neuron and ES."""
     raw = cfg.get("stages")
     if raw is None:
-        body, growth = _body(dict(body_cfg)), _growth(dict(growth_cfg))
-        _check_plan("growth", growth, Placement(placement), body, body.n_actuators)
-        return (Stage("main", body, Placement(placement), growth),)
+        body, growth = _body(dict(run.body)), _growth(dict(run.growth))
+        _check_plan("growth", growth, Placement(run.placement), body, body.n_actuators)
+        return (Stage("main", body, Placement(run.placement), growth, run.es, run.ranges),)
     entries = OmegaConf.to_container(raw, resolve=True) if not isinstance(raw, list) else raw
     if not isinstance(entries, list) or not entries:
         raise ConfigError(f"stages={entries!r}: expected a non-empty list of stages")
-    out = []
+    out: list[Stage] = []
     for k, entry in enumerate(entries):
-        where = f"stages[{k}]"
-        if not isinstance(entry, dict):
-            raise ConfigError(f"{where}={entry!r}: expected a mapping with name, body, placement, growth")
-        _unknown(where, entry, {"name", "body", "placement", "growth", "isolated", "source", "copies", "neuron", "es"})
-        name = entry.get("name", f"stage{k + 1}")
-        own = dict(entry.get("body") or {})
-        base = body_cfg if own.get("name", body_cfg.get("name")) == body_cfg.get("name") else {}
-        try:
-            body = _body({**base, **own})  # a stage naming another body starts from that body's defaults
-            growth = _growth({**growth_cfg, **(entry.get("growth") or {})})
-            isolated = _bool("isolated", entry.get("isolated", False))
-            copies = _int("copies", entry.get("copies", 1), low=1)
-            ranges = None
-            if entry.get("neuron"):
-                model, ranges = _neuron({**neuron_cfg, **entry["neuron"]})
-                if model.name != neuron_cfg.get("name"):
-                    raise ConfigError(f"neuron.name={model.name!r}: a stage keeps the run's neuron model")
-            own_es = entry.get("es")
-            if own_es is not None and not isinstance(own_es, dict):
-                raise ConfigError(f"es={own_es!r}: expected a mapping of ES settings")
-            es = _es({**(es_cfg or {}), **own_es}) if own_es else None
-        except ConfigError as err:
-            raise ConfigError(f"{where} ({name}): {err}") from None
-        source = entry.get("source")
-        if source is not None:
-            if not isinstance(source, str) or not Path(source).is_file():
-                raise ConfigError(f"{where}.source={source!r}: no such network file")
-            if k and not isolated:
-                raise ConfigError(f"{where}.source: a stage that loads a network starts a new one; set isolated: true")
-        elif copies > 1 and (k == 0 or isolated):
-            raise ConfigError(f"{where}.copies={copies}: nothing to copy; give a source file or grow an earlier stage")
-        pl = entry.get("placement", placement)
-        if pl not in PLACEMENTS:
-            raise ConfigError(f"{where}.placement={pl!r}: unknown placement; expected one of: {', '.join(PLACEMENTS)}")
-        if out and not isolated and body.n_actuators < out[-1].body.n_actuators:
-            raise ConfigError(
-                f"{where} ({name}): its body has {body.n_actuators} actuators, fewer than the "
-                f"{out[-1].body.n_actuators} of the stage before; deconstraint only adds actuators"
-            )
-        fresh = source is None and (k == 0 or isolated)  # a new network: its first module drives every actuator
-        if source is not None:  # the saved network's outputs are known once it is loaded (growth checks them)
-            new = 0
-        else:  # a fresh network drives every actuator; a carried one (or its copies, 7.4) adds the rest
-            new = body.n_actuators - (0 if fresh else copies * out[-1].body.n_actuators)
-        _check_plan(f"{where}.growth", growth, Placement(pl), body, new)
-        out.append(Stage(str(name), body, Placement(pl), growth, isolated, source, copies, ranges, es))
+        out.append(_stage(k, entry, run, out[-1] if out else None))
     return tuple(out)
+
+
+def _stage_parts(where: str, name: str, entry: dict[str, Any], run: _RunDefaults) -> tuple[Any, ...]:
+    """A stage entry's body, plan, isolation, copies, neuron ranges and ES, each merged onto the run's."""
+    own = dict(entry.get("body") or {})
+    base = run.body if own.get("name", run.body.get("name")) == run.body.get("name") else {}
+    try:
+        body = _body({**base, **own})  # a stage naming another body starts from that body's defaults
+        growth = _growth({**run.growth, **(entry.get("growth") or {})})
+        isolated = _bool("isolated", entry.get("isolated", False))
+        copies = _int("copies", entry.get("copies", 1), low=1)
+        ranges = run.ranges
+        if entry.get("neuron"):
+            model, ranges = _neuron({**run.neuron, **entry["neuron"]})
+            if model.name != run.neuron.get("name"):
+                raise ConfigError(f"neuron.name={model.name!r}: a stage keeps the run's neuron model")
+        own_es = entry.get("es")
+        if own_es is not None and not isinstance(own_es, dict):
+            raise ConfigError(f"es={own_es!r}: expected a mapping of ES settings")
+        es = _es({**run.es_cfg, **own_es}) if own_es else run.es
+    except ConfigError as err:
+        raise ConfigError(f"{where} ({name}): {err}") from None
+    return body, growth, isolated, copies, ranges, es
+
+
+def _stage(k: int, entry: Any, run: _RunDefaults, before: Stage | None) -> Stage:
+    """Stage entry ``k`` resolved and checked against the stage ``before`` it (5.5, 7.3, 7.4)."""
+    where = f"stages[{k}]"
+    if not isinstance(entry, dict):
+        raise ConfigError(f"{where}={entry!r}: expected a mapping with name, body, placement, growth")
+    _unknown(where, entry, {"name", "body", "placement", "growth", "isolated", "source", "copies", "neuron", "es"})
+    name = entry.get("name", f"stage{k + 1}")
+    body, growth, isolated, copies, ranges, es = _stage_parts(where, name, entry, run)
+    source = entry.get("source")
+    if source is not None:
+        if not isinstance(source, str) or not Path(source).is_file():
+            raise ConfigError(f"{where}.source={source!r}: no such network file")
+        if k and not isolated:
+            raise ConfigError(f"{where}.source: a stage that loads a network starts a new one; set isolated: true")
+    elif copies > 1 and (k == 0 or isolated):
+        raise ConfigError(f"{where}.copies={copies}: nothing to copy; give a source file or grow an earlier stage")
+    pl = entry.get("placement", run.placement)
+    if pl not in PLACEMENTS:
+        raise ConfigError(f"{where}.placement={pl!r}: unknown placement; expected one of: {', '.join(PLACEMENTS)}")
+    if before is not None and not isolated and body.n_actuators < before.body.n_actuators:
+        raise ConfigError(
+            f"{where} ({name}): its body has {body.n_actuators} actuators, fewer than the "
+            f"{before.body.n_actuators} of the stage before; deconstraint only adds actuators"
+        )
+    fresh = source is None and (k == 0 or isolated)  # a new network: its first module drives every actuator
+    if source is not None:  # the saved network's outputs are known once it is loaded (growth checks them)
+        new = 0
+    else:  # a fresh network drives every actuator; a carried one (or its copies, 7.4) adds the rest
+        new = body.n_actuators - (0 if fresh or before is None else copies * before.body.n_actuators)
+    _check_plan(f"{where}.growth", growth, Placement(pl), body, new)
+    return Stage(str(name), body, Placement(pl), growth, es, ranges, isolated, source, copies)
 
 
 def _check_plan(where: str, plan: GrowthPlan, placement: Placement, body: Body, new: int) -> None:
@@ -294,6 +255,42 @@ def _check_plan(where: str, plan: GrowthPlan, placement: Placement, body: Body, 
             f"{where}.module_sizes: the first module has {sizes[0]} neurons, but it drives the body's {new} "
             f"{'new ' if new != body.n_actuators else ''}actuators (one neuron each); give it >= {new}"
         )
+
+
+def _run_flags(cfg: DictConfig | dict) -> tuple[int, str, bool, bool]:
+    """The run-wide ``seed``, ``device``, ``quiet`` and ``film``, checked."""
+    seed = _int("seed", cfg.get("seed", 0), low=0)
+    device = cfg.get("device", "cpu")
+    if not isinstance(device, str) or not (device == "cpu" or device.startswith("cuda")):
+        raise ConfigError(f"device={device!r}: expected 'cpu' or 'cuda' (or 'cuda:N')")
+    if device.startswith("cuda"):
+        import torch
+
+        if not torch.cuda.is_available():
+            raise ConfigError(f"device={device!r}: CUDA is not available on this machine; use device=cpu")
+    quiet = cfg.get("quiet", False)
+    if not isinstance(quiet, bool):
+        raise ConfigError(f"quiet={quiet!r}: expected true or false")
+    film = cfg.get("film", True)
+    if not isinstance(film, bool):
+        raise ConfigError(f"film={film!r}: expected true or false (filmstrips of a physics body's best candidate)")
+    return seed, device, quiet, film
+
+
+def _checkpoint(cfg: DictConfig | dict) -> CheckpointPlan:
+    """The ``checkpoint`` group: how often to checkpoint and how many to keep."""
+    ck = _container(cfg, "checkpoint") if cfg.get("checkpoint") is not None else {}
+    _unknown("checkpoint", ck, {"every", "keep"})
+    d = _defaults(CheckpointPlan)
+    return CheckpointPlan(
+        every=_int("checkpoint.every", ck.get("every", d["every"]), low=0),
+        keep=_int("checkpoint.keep", ck.get("keep", d["keep"]), low=1),
+    )
+
+
+def _defaults(cls: type) -> dict[str, Any]:
+    """The field defaults of the frozen dataclass ``cls``: the one place each default is written."""
+    return {f.name: f.default for f in fields(cls)}
 
 
 def validate(cfg: DictConfig | dict) -> Settings:
@@ -324,47 +321,15 @@ def validate(cfg: DictConfig | dict) -> Settings:
             f"placement.name={pl.get('name')!r}: unknown placement; expected one of: {', '.join(PLACEMENTS)}"
         )
     es = _es(_container(cfg, "es"))
-    seed = _int("seed", cfg.get("seed", 0), low=0)
-    device = cfg.get("device", "cpu")
-    if not isinstance(device, str) or not (device == "cpu" or device.startswith("cuda")):
-        raise ConfigError(f"device={device!r}: expected 'cpu' or 'cuda' (or 'cuda:N')")
-    if device.startswith("cuda"):
-        import torch
-
-        if not torch.cuda.is_available():
-            raise ConfigError(f"device={device!r}: CUDA is not available on this machine; use device=cpu")
-    quiet = cfg.get("quiet", False)
-    if not isinstance(quiet, bool):
-        raise ConfigError(f"quiet={quiet!r}: expected true or false")
-    film = cfg.get("film", True)
-    if not isinstance(film, bool):
-        raise ConfigError(f"film={film!r}: expected true or false (filmstrips of a physics body's best candidate)")
-    ck = _container(cfg, "checkpoint") if cfg.get("checkpoint") is not None else {}
-    _unknown("checkpoint", ck, {"every", "keep"})
-    checkpoint = CheckpointPlan(
-        every=_int("checkpoint.every", ck.get("every", 10), low=0),
-        keep=_int("checkpoint.keep", ck.get("keep", 3), low=1),
-    )
-    stages = _stages(
-        cfg,
-        body_cfg=_container(cfg, "body"),
+    seed, device, quiet, film = _run_flags(cfg)
+    checkpoint = _checkpoint(cfg)
+    run = _RunDefaults(
+        body=_container(cfg, "body"),
         placement=pl["name"],
-        growth_cfg=_container(cfg, "growth"),
-        neuron_cfg=neuron_cfg,
+        growth=_container(cfg, "growth"),
+        neuron=neuron_cfg,
         es_cfg=_container(cfg, "es"),
+        es=es,
+        ranges=ranges,
     )
-    first = stages[0]
-    return Settings(
-        first.body,
-        model,
-        ranges,
-        first.placement,
-        es,
-        first.growth,
-        seed,
-        device,
-        quiet,
-        checkpoint,
-        stages,  # type: ignore[arg-type]
-        film=film,
-    )
+    return Settings(model, _stages(cfg, run), seed, device, quiet, checkpoint, film)

@@ -24,7 +24,7 @@ one HPARAMS view.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -36,8 +36,9 @@ from torch.utils.tensorboard.summary import hparams as hparams_summary
 
 from torchgrow.es import ESState
 from torchgrow.figures import fitness_per_module_figure, network_graph_figure
-from torchgrow.growth import ModuleRecord
+from torchgrow.growth import GrowthObserver, ModuleRecord
 from torchgrow.network import ModularNetwork
+from torchgrow.settings import Stage
 
 
 def _table(flat: dict[str, Any]) -> str:
@@ -114,8 +115,16 @@ def gait_scalars(gait: dict[str, Any]) -> dict[str, float]:
     return out
 
 
-class Dashboard:
+Snapshot = Callable[[ModuleRecord, ModularNetwork], tuple[Figure | None, Path | None, dict[str, Any] | None]]
+"""What a run shows of a finished module: its leg-trace figure, filmstrip PNG and gait report."""
+
+
+class Dashboard(GrowthObserver):
     """Writes a run's TensorBoard events: the thesis' figures as a live dashboard (6.2-6.5).
+
+    A growth observer (``generation``, ``module_finished``, ``stage_started``);
+    ``snapshot(record, network)`` gives what the dashboard logs of each finished
+    module beside its scalars (the run's leg trace, filmstrip and gait).
 
     ``max_fitness`` draws the body's maximum on the fitness-per-module figure;
     ``history`` gives the records of modules grown before (a resumed run), so that
@@ -131,12 +140,26 @@ class Dashboard:
         resumed: bool = False,
         max_fitness: float | None = None,
         history: Sequence[ModuleRecord] = (),
+        snapshot: Snapshot | None = None,
     ) -> None:
+        self.snapshot = snapshot
         self.writer = SummaryWriter(log_dir=str(log_dir))
         self.max_fitness = max_fitness
         self.records: list[ModuleRecord] = list(history)
         if not resumed:  # a resumed run's event files hold the config already (checkpoint.rewind_events)
             self.writer.add_text("config", _table(_flatten(config)), 0)
+
+    def stage_started(self, index: int, stage: Stage) -> None:
+        """A stage starts: its body's maximum is drawn on the fitness-per-module figure from now on."""
+        self.max_fitness = stage.body.max_fitness
+
+    def module_finished(self, record: ModuleRecord, network: ModularNetwork) -> None:
+        """The loop's event: log the module, with the ``snapshot``'s leg trace, filmstrip and gait if one is set."""
+        if self.snapshot is None:
+            self.module(record, network)
+            return
+        figure, film, gait = self.snapshot(record, network)
+        self.module(record, network, figure, film=film, gait=gait)
 
     def generation(
         self, step: int, _module_gen: int, state: ESState, fitness: torch.Tensor, evals_per_s: float

@@ -55,6 +55,30 @@ class Candidates:
     sweep: tuple[tuple[int, int], ...] = ()  # module neuron ranges in sweep order (ModularNetwork.sweep_order)
 
 
+def check_module_size(network: ModularNetwork, placement: Placement, n: int, n_actuators: int) -> int:
+    """The body's new actuators for a module of ``n`` neurons, checked: an output module needs one per actuator (7.3).
+
+    A deconstrained body (7.3) can have more actuators than the network drives;
+    the first module placed on it wires the new ones.  Returns their count.
+    """
+    if n < 1:
+        raise ValueError(f"a module needs at least one neuron, got {n}")
+    first = not network.growth_modules
+    wired = len(network.outputs)
+    if not first and wired > n_actuators:
+        raise ValueError(f"the network drives {wired} actuators, the body has only {n_actuators}")
+    extra = 0 if first else n_actuators - wired  # new actuators of a deconstrained body (7.3)
+    if (first or placement.outputs_from_new) and n < n_actuators:
+        where = "the first module" if first else f"a {placement.name}-placed module"
+        raise ValueError(f"{where} drives the outputs and needs >= {n_actuators} neurons (one per actuator), got {n}")
+    if extra and n < extra:
+        raise ValueError(
+            f"the body has {extra} new actuators: the first module on it needs >= {extra} neurons "
+            f"(one per new actuator), got {n}"
+        )
+    return extra
+
+
 class GenomeSpec:
     """Genes of a new module of ``n`` neurons on top of ``network`` (thesis 5.3, 6.4).
 
@@ -79,42 +103,16 @@ class GenomeSpec:
         hear_sensors: bool = False,
         listen: bool = False,
     ) -> None:
-        if n < 1:
-            raise ValueError(f"a module needs at least one neuron, got {n}")
+        """The gene layout of the module; ValueError if ``n`` neurons cannot drive the outputs they must (7.3)."""
         first = not network.growth_modules
-        wired = len(network.outputs)
-        if not first and wired > n_actuators:
-            raise ValueError(f"the network drives {wired} actuators, the body has only {n_actuators}")
-        extra = 0 if first else n_actuators - wired  # new actuators of a deconstrained body (7.3)
-        if (first or placement.outputs_from_new) and n < n_actuators:
-            where = "the first module" if first else f"a {placement.name}-placed module"
-            raise ValueError(
-                f"{where} drives the outputs and needs >= {n_actuators} neurons (one per actuator), got {n}"
-            )
-        if extra and n < extra:
-            raise ValueError(
-                f"the body has {extra} new actuators: the first module on it needs >= {extra} neurons "
-                f"(one per new actuator), got {n}"
-            )
+        extra = check_module_size(network, placement, n, n_actuators)
         self.network = network
         self.placement = placement
         self.n = n
         self.start = network.n_neurons
         self.n_sensors = network.n_sensors
         self.model = network.model
-        self.permit_in, self.permit_out = placement.masks(
-            module_bounds=network.module_bounds(), n_sensors=self.n_sensors, n=n
-        )
-        if hear_sensors:
-            self.permit_in[:, : self.n_sensors] = True
-        if listen:
-            self.permit_out[:] = False
-        self.in_idx = self.permit_in.nonzero(as_tuple=True)
-        self.out_idx = self.permit_out.nonzero(as_tuple=True)
-        self.n_in, self.n_out = int(self.in_idx[0].numel()), int(self.out_idx[0].numel())
-        self.fixed = torch.zeros(self.n_in + self.n_out, dtype=torch.bool)  # status genes forced on
-        if fixed_sensors and first:
-            self.fixed[: self.n_in] = self.in_idx[1] < self.n_sensors
+        self._permit(hear_sensors=hear_sensors, listen=listen, fixed_sensors=fixed_sensors and first)
         drives = bool(self.permit_out.any())
         order = list(network.sweep_order())
         new = (self.start, self.start + n)
@@ -124,6 +122,30 @@ class GenomeSpec:
             self.outputs = list(range(self.start, self.start + n_actuators))
         else:  # earlier outputs stay; new actuators are wired to this module's first neurons
             self.outputs = list(network.outputs) + list(range(self.start, self.start + extra))
+        self._gene_bounds()
+        self.overridden: frozenset[str] = frozenset()
+        self._dense: tuple[torch.Tensor, torch.Tensor, dict[str, torch.Tensor]] | None = None
+        self._dense_neurons = -1
+
+    def _permit(self, *, hear_sensors: bool, listen: bool, fixed_sensors: bool) -> None:
+        """The permitted connections (the placement's masks, 5.3, 8.2, 8.3), their gene order and fixed status."""
+        self.permit_in, self.permit_out = self.placement.masks(
+            module_bounds=self.network.module_bounds(), n_sensors=self.n_sensors, n=self.n
+        )
+        if hear_sensors:
+            self.permit_in[:, : self.n_sensors] = True
+        if listen:
+            self.permit_out[:] = False
+        self.in_idx = self.permit_in.nonzero(as_tuple=True)
+        self.out_idx = self.permit_out.nonzero(as_tuple=True)
+        self.n_in, self.n_out = int(self.in_idx[0].numel()), int(self.out_idx[0].numel())
+        self.fixed = torch.zeros(self.n_in + self.n_out, dtype=torch.bool)  # status genes forced on
+        if fixed_sensors:
+            self.fixed[: self.n_in] = self.in_idx[1] < self.n_sensors
+
+    def _gene_bounds(self) -> None:
+        """Hard bounds and initial ranges of the real genes: neuron parameters (param-major), then weights (5.2)."""
+        n = self.n
         lo, hi, ilo, ihi = [], [], [], []
         for spec in self.model.params:
             lo += [spec.bounds[0]] * n
@@ -137,9 +159,6 @@ class GenomeSpec:
         self.upper = torch.tensor(hi + [wh] * n_w)
         self.init_lower = torch.tensor(ilo + [il] * n_w)
         self.init_upper = torch.tensor(ihi + [ih] * n_w)
-        self.overridden: frozenset[str] = frozenset()
-        self._dense: tuple[torch.Tensor, torch.Tensor, dict[str, torch.Tensor]] | None = None
-        self._dense_neurons = -1
 
     @property
     def n_real(self) -> int:

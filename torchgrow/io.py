@@ -35,7 +35,7 @@ import torch
 from torchgrow.atomic import atomic_write_text
 from torchgrow.module import GrowthModule
 from torchgrow.network import ModularNetwork
-from torchgrow.neurons import NEURONS
+from torchgrow.neurons import NEURONS, NeuronModel
 
 FORMAT = "torchgrow-network"
 VERSION = 1
@@ -151,6 +151,19 @@ def load_network(path: str | Path) -> tuple[ModularNetwork, dict[str, Any]]:
 def network_from_dict(data: Any, *, source: str = "network") -> ModularNetwork:
     """Validate a network file's structure and build the (frozen) network from it."""
     r = _Reader(source)
+    neuron, n_sensors = _read_header(r, data)
+    network = ModularNetwork(neuron=neuron, n_sensors=n_sensors)
+    for k, mod in enumerate(r.get(data, "modules", list, "file")):
+        network.add_module(_read_module(r, mod, f"modules[{k}]", k + 1, network, neuron).freeze())
+    outputs = r.get(data, "outputs", list, "file")
+    if not all(isinstance(o, int) and not isinstance(o, bool) and 0 <= o < network.n_neurons for o in outputs):
+        raise r.fail(f"outputs={outputs!r}: every output must be a neuron id below {network.n_neurons}")
+    network.outputs = list(outputs)
+    return network
+
+
+def _read_header(r: _Reader, data: Any) -> tuple[str, int]:
+    """The file's format tag and version, checked, and its neuron model and sensor count (appendix E)."""
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         raise r.fail(f"not a {FORMAT} file (format={data.get('format') if isinstance(data, dict) else None!r})")
     version = data.get("version")
@@ -164,85 +177,111 @@ def network_from_dict(data: Any, *, source: str = "network") -> ModularNetwork:
     neuron = r.get(data, "neuron", str, "file")
     if neuron not in NEURONS:
         raise r.fail(f"neuron={neuron!r}: unknown neuron model; expected one of: {', '.join(NEURONS)}")
-    model = NEURONS[neuron]
     n_sensors = r.get(data, "n_sensors", int, "file")
     if n_sensors < 0:
         raise r.fail(f"n_sensors={n_sensors}: must be >= 0")
-    network = ModularNetwork(neuron=neuron, n_sensors=n_sensors)
-    for k, mod in enumerate(r.get(data, "modules", list, "file")):
-        where = f"modules[{k}]"
-        if r.get(mod, "id", int, where) != k + 1:
-            raise r.fail(f"{where}: id {mod['id']} should be {k + 1} (modules are numbered in order from 1)")
-        start = r.get(mod, "start", int, where)
-        size = r.get(mod, "size", int, where)
-        ms = r.get(mod, "n_sensors", int, where)
-        if start != network.n_neurons or size < 1 or not 0 <= ms <= n_sensors:
-            raise r.fail(
-                f"{where}: start={start}, size={size}, n_sensors={ms} do not follow the earlier modules "
-                f"({network.n_neurons} neurons, {n_sensors} sensors)"
-            )
-        neurons = r.get(mod, "neurons", list, where)
-        if len(neurons) != size:
-            raise r.fail(f"{where}: {len(neurons)} neurons listed, size says {size}")
-        params: dict[str, list[float]] = {p.name: [] for p in model.params}
-        for i, nd in enumerate(neurons):
-            if r.get(nd, "id", int, f"{where}.neurons[{i}]") != start + i:
-                raise r.fail(f"{where}.neurons[{i}]: id {nd['id']} should be {start + i}")
-            for spec in model.params:
-                v = r.number(nd, spec.name, f"{where}.neurons[{i}]")
-                if not spec.bounds[0] <= v <= spec.high:
-                    raise r.fail(
-                        f"{where}.neurons[{i}].{spec.name}={v}: {spec.name} must be in {spec.describe_bounds()}"
-                    )
-                params[spec.name].append(v)
-        end = start + size
-        w_in = torch.zeros(size, ms + end)
-        st_in = torch.zeros(size, ms + end, dtype=torch.bool)
-        pm_in = torch.zeros(size, ms + end, dtype=torch.bool)
-        for c, conn in enumerate(r.get(mod, "inputs", list, where)):
-            cw = f"{where}.inputs[{c}]"
-            to = r.get(conn, "to", int, cw) - start
-            src = r.get(conn, "from", str, cw)
-            try:
-                kind, idx = src[0], int(src[1:])
-            except (IndexError, ValueError):
-                kind, idx = "?", -1
-            col = idx if kind == "s" and 0 <= idx < ms else ms + idx if kind == "n" and 0 <= idx < end else -1
-            if not 0 <= to < size or col < 0:
-                raise r.fail(f"{cw}: connection {src} -> {conn['to']} is outside the module's permitted sources")
-            if pm_in[to, col]:
-                raise r.fail(f"{cw}: connection {src} -> {conn['to']} is listed twice")
-            pm_in[to, col] = True
-            w_in[to, col] = r.weight(conn, cw, model.weight_bounds)
-            st_in[to, col] = r.get(conn, "on", bool, cw)
-        w_out = torch.zeros(start, size)
-        st_out = torch.zeros(start, size, dtype=torch.bool)
-        pm_out = torch.zeros(start, size, dtype=torch.bool)
-        for c, conn in enumerate(r.get(mod, "drives", list, where)):
-            cw = f"{where}.drives[{c}]"
-            to, frm = r.get(conn, "to", int, cw), r.get(conn, "from", int, cw) - start
-            if not 0 <= to < start or not 0 <= frm < size:
-                raise r.fail(f"{cw}: connection n{conn['from']} -> {to} must run from this module to an earlier neuron")
-            if pm_out[to, frm]:
-                raise r.fail(f"{cw}: connection n{conn['from']} -> {to} is listed twice")
-            pm_out[to, frm] = True
-            w_out[to, frm] = r.weight(conn, cw, model.weight_bounds)
-            st_out[to, frm] = r.get(conn, "on", bool, cw)
-        module = GrowthModule(
-            neuron=neuron,
-            start=start,
-            n_sensors=ms,
-            params={k2: torch.tensor(v, dtype=torch.float32) for k2, v in params.items()},
-            w_in=w_in,
-            status_in=st_in,
-            permit_in=pm_in,
-            w_out=w_out,
-            status_out=st_out,
-            permit_out=pm_out,
+    return neuron, n_sensors
+
+
+def _read_module(r: _Reader, mod: Any, where: str, number: int, network: ModularNetwork, neuron: str) -> GrowthModule:
+    """Module ``number`` of the file, checked to follow ``network``'s modules, as an unfrozen ``GrowthModule`` (5.6)."""
+    if r.get(mod, "id", int, where) != number:
+        raise r.fail(f"{where}: id {mod['id']} should be {number} (modules are numbered in order from 1)")
+    start = r.get(mod, "start", int, where)
+    size = r.get(mod, "size", int, where)
+    ms = r.get(mod, "n_sensors", int, where)
+    n_sensors = network.n_sensors
+    if start != network.n_neurons or size < 1 or not 0 <= ms <= n_sensors:
+        raise r.fail(
+            f"{where}: start={start}, size={size}, n_sensors={ms} do not follow the earlier modules "
+            f"({network.n_neurons} neurons, {n_sensors} sensors)"
         )
-        network.add_module(module.freeze())
-    outputs = r.get(data, "outputs", list, "file")
-    if not all(isinstance(o, int) and not isinstance(o, bool) and 0 <= o < network.n_neurons for o in outputs):
-        raise r.fail(f"outputs={outputs!r}: every output must be a neuron id below {network.n_neurons}")
-    network.outputs = list(outputs)
-    return network
+    model = NEURONS[neuron]
+    params = _read_neurons(r, mod, where, start, size, model)
+    w_in, st_in, pm_in = _read_inputs(r, mod, where, start, size, ms, model.weight_bounds)
+    w_out, st_out, pm_out = _read_drives(r, mod, where, start, size, model.weight_bounds)
+    return GrowthModule(
+        neuron=neuron,
+        start=start,
+        n_sensors=ms,
+        params={k2: torch.tensor(v, dtype=torch.float32) for k2, v in params.items()},
+        w_in=w_in,
+        status_in=st_in,
+        permit_in=pm_in,
+        w_out=w_out,
+        status_out=st_out,
+        permit_out=pm_out,
+    )
+
+
+def _read_neurons(
+    r: _Reader, mod: Any, where: str, start: int, size: int, model: NeuronModel
+) -> dict[str, list[float]]:
+    """The module's neuron parameters, by name, each checked against its bounds (5.2)."""
+    neurons = r.get(mod, "neurons", list, where)
+    if len(neurons) != size:
+        raise r.fail(f"{where}: {len(neurons)} neurons listed, size says {size}")
+    params: dict[str, list[float]] = {p.name: [] for p in model.params}
+    for i, nd in enumerate(neurons):
+        if r.get(nd, "id", int, f"{where}.neurons[{i}]") != start + i:
+            raise r.fail(f"{where}.neurons[{i}]: id {nd['id']} should be {start + i}")
+        for spec in model.params:
+            v = r.number(nd, spec.name, f"{where}.neurons[{i}]")
+            if not spec.bounds[0] <= v <= spec.high:
+                raise r.fail(f"{where}.neurons[{i}].{spec.name}={v}: {spec.name} must be in {spec.describe_bounds()}")
+            params[spec.name].append(v)
+    return params
+
+
+Connections = tuple[torch.Tensor, torch.Tensor, torch.Tensor]
+"""A module's connections read from a file: (weights, status, permitted)."""
+
+
+def _read_inputs(
+    r: _Reader, mod: Any, where: str, start: int, size: int, ms: int, bounds: tuple[float, float]
+) -> Connections:
+    """The module's ``inputs``: connections into its neurons from sensors (``sK``) and neurons (``nK``)."""
+    end = start + size
+    inputs = _no_connections(size, ms + end)
+    for c, conn in enumerate(r.get(mod, "inputs", list, where)):
+        cw = f"{where}.inputs[{c}]"
+        to = r.get(conn, "to", int, cw) - start
+        src = r.get(conn, "from", str, cw)
+        try:
+            kind, idx = src[0], int(src[1:])
+        except (IndexError, ValueError):
+            kind, idx = "?", -1
+        col = idx if kind == "s" and 0 <= idx < ms else ms + idx if kind == "n" and 0 <= idx < end else -1
+        if not 0 <= to < size or col < 0:
+            raise r.fail(f"{cw}: connection {src} -> {conn['to']} is outside the module's permitted sources")
+        _connect(r, inputs, (to, col), conn, cw, bounds, f"{src} -> {conn['to']}")
+    return inputs
+
+
+def _read_drives(r: _Reader, mod: Any, where: str, start: int, size: int, bounds: tuple[float, float]) -> Connections:
+    """The module's ``drives``: connections from its neurons into earlier neurons."""
+    drives = _no_connections(start, size)
+    for c, conn in enumerate(r.get(mod, "drives", list, where)):
+        cw = f"{where}.drives[{c}]"
+        to, frm = r.get(conn, "to", int, cw), r.get(conn, "from", int, cw) - start
+        if not 0 <= to < start or not 0 <= frm < size:
+            raise r.fail(f"{cw}: connection n{conn['from']} -> {to} must run from this module to an earlier neuron")
+        _connect(r, drives, (to, frm), conn, cw, bounds, f"n{conn['from']} -> {to}")
+    return drives
+
+
+def _no_connections(rows: int, cols: int) -> Connections:
+    """A module's connections before any is read: zero weights, off, none permitted."""
+    return torch.zeros(rows, cols), torch.zeros(rows, cols, dtype=torch.bool), torch.zeros(rows, cols, dtype=torch.bool)
+
+
+def _connect(
+    r: _Reader, conns: Connections, at: tuple[int, int], conn: Any, cw: str, bounds: tuple[float, float], name: str
+) -> None:
+    """Permit the connection ``name`` at ``at`` with its weight and status gene (``on``); once only."""
+    weights, status, permit = conns
+    if permit[at]:
+        raise r.fail(f"{cw}: connection {name} is listed twice")
+    permit[at] = True
+    weights[at] = r.weight(conn, cw, bounds)
+    status[at] = r.get(conn, "on", bool, cw)

@@ -16,9 +16,13 @@ from __future__ import annotations
 import sys
 from typing import Any, TextIO
 
+import torch
 from tqdm import tqdm
 
-from torchgrow.growth import ModuleRecord
+from torchgrow.es import ESState
+from torchgrow.growth import GrowthObserver, ModuleRecord
+from torchgrow.network import ModularNetwork
+from torchgrow.settings import Stage
 
 
 def of_max(best: float, max_fitness: float | None) -> str:
@@ -58,18 +62,41 @@ def gait_line(gait: dict[str, Any]) -> str:
     return "gait: " + ", ".join(f"{key} {value}" for key, value in gait.items())
 
 
-class Progress:
-    """Reports the growth loop's modules and generations on ``stream`` (default stdout), thesis 5.6."""
+def max_text(max_fitness: float | None) -> str:
+    """The body's maximum as the console states it (5.6: growth stops there, or by patience)."""
+    return "no known maximum (stops by patience)" if max_fitness is None else f"max fitness {max_fitness:g}"
 
-    def __init__(self, *, quiet: bool, stream: TextIO | None = None, max_fitness: float | None) -> None:
-        self.quiet = quiet
+
+class Progress(GrowthObserver):
+    """Reports the growth loop's stages, modules and generations on ``stream`` (default stdout), thesis 5.6.
+
+    A growth observer: ``stages`` (how many the curriculum has) above one gets a
+    line as each stage starts; every module a live bar (on a terminal) and a
+    one-line summary when it is finished.
+    """
+
+    def __init__(
+        self, *, quiet: bool, stream: TextIO | None = None, max_fitness: float | None, stages: int = 1
+    ) -> None:
+        self.quiet, self.stages = quiet, stages
         self.stream = stream if stream is not None else sys.stdout
         self.max_fitness = max_fitness
         isatty = getattr(self.stream, "isatty", None)
         self.live = not quiet and bool(isatty and isatty())
         self._bar: tqdm | None = None
 
-    def module_start(self, index: int, size: int, generations: int) -> None:
+    def stage_started(self, index: int, stage: Stage) -> None:
+        """Stage ``index`` starts: its body's maximum is the one shown; a curriculum prints its line (5.5)."""
+        self.max_fitness = stage.body.max_fitness
+        if not self.quiet and self.stages > 1:
+            print(
+                f"stage {index + 1} ({stage.name}): body {stage.body.describe()}, placement "
+                f"{stage.placement.name}, {max_text(stage.body.max_fitness)}",
+                file=self.stream,
+                flush=True,
+            )
+
+    def module_started(self, index: int, size: int, generations: int) -> None:
         """A new module of ``size`` neurons starts; ``generations`` is its budget after the first population."""
         self._close_bar()
         if self.live:
@@ -83,11 +110,14 @@ class Progress:
                 bar_format="{desc}: {n_fmt}/{total_fmt} gen |{bar}| {elapsed}<{remaining}{postfix}",
             )
 
-    def generation(self, module_gen: int, best: float, mean: float, evals_per_s: float) -> None:
-        """Generation ``module_gen`` of the current module (0: its first population) was evaluated."""
+    def generation(
+        self, step: int, module_generation: int, es: ESState, fitness: torch.Tensor, evals_per_s: float
+    ) -> None:
+        """Generation ``module_generation`` of the current module (0: its first population) was evaluated."""
         if not self.live:
             return
-        if self._bar is None:  # a generation outside module_start: show a bar without a known budget
+        module_gen, best, mean = module_generation, es.best_fitness, float(fitness.mean())
+        if self._bar is None:  # a generation outside module_started: show a bar without a known budget
             self._bar = tqdm(total=None, desc="module", file=self.stream, leave=False, unit="gen")
         self._bar.n = module_gen
         self._bar.set_postfix_str(
@@ -98,7 +128,7 @@ class Progress:
     def _mean(self, mean: float) -> str:
         return f"{mean:.1f}" if self.max_fitness is not None else f"{mean:.3f} m"
 
-    def module_end(self, record: ModuleRecord) -> None:
+    def module_finished(self, record: ModuleRecord, network: ModularNetwork) -> None:
         """The module is finished: replace its bar by the one-line summary."""
         self._close_bar()
         if not self.quiet:

@@ -12,24 +12,23 @@ from __future__ import annotations
 
 import json
 import sys
-from dataclasses import asdict
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any, TextIO
 
-import torch
 from omegaconf import DictConfig, OmegaConf
 
 from torchgrow.atomic import atomic_write_text
-from torchgrow.checkpoint import Checkpointer, load_latest, rewind_events
+from torchgrow.checkpoint import Checkpoint, Checkpointer, load_latest, rewind_events
 from torchgrow.config import ConfigError, Settings, validate
 from torchgrow.dashboard import Dashboard, key_hparams
 from torchgrow.engine import simulate_network
 from torchgrow.figures import body_legs_figure, fitness_per_module_figure, save_figure
-from torchgrow.growth import GrowthResult, GrowthState, ModuleRecord, grow_network
+from torchgrow.growth import GrowthState, ModuleRecord, grow_network
 from torchgrow.io import network_to_json
 from torchgrow.network import ModularNetwork
 from torchgrow.neurons import FIRING_LEVEL
-from torchgrow.progress import Progress, gait_line, of_max
+from torchgrow.progress import Progress, gait_line, max_text, of_max
 
 
 def _legs(settings: Settings, network: ModularNetwork, title: str):
@@ -69,6 +68,77 @@ def _plan(sizes: list[int]) -> str:
     return ":".join(map(str, sizes)) or "-"
 
 
+class ModuleSnapshot:
+    """What the dashboard shows of a finished module: the best network's leg trace, filmstrip and gait (6.2)."""
+
+    def __init__(self, settings: Settings, film: Film) -> None:
+        self.settings, self.film = settings, film
+
+    def __call__(self, record: ModuleRecord, network: ModularNetwork) -> tuple[Any, Path | None, dict[str, Any]]:
+        """Simulate ``network`` on the record's stage body: (leg figure, filmstrip PNG or None, gait report)."""
+        stage = self.settings.for_stage(record.stage)
+        title = f"{len(network.growth_modules)} modules, {_plan(network.module_sizes)}"
+        sim, fig = _legs(stage, network, title)
+        strip = self.film.shoot(
+            stage.body, network, sim, f"film/module_{record.index:02d}", f"after module {record.index}"
+        )
+        return fig, strip, sim.report(stage.body)
+
+
+@dataclass
+class _Opened:
+    """A run accepted to start or continue: its settings, directory, plain config and checkpoint (if resumed)."""
+
+    settings: Settings
+    run_dir: Path
+    config: dict[str, Any]
+    checkpoint: Checkpoint | None
+
+
+def _open(cfg: DictConfig | dict, run_dir: str | Path | None) -> _Opened:
+    """Validate a new run (its directory fresh) or load a killed one's checkpoint (``resume=``); nothing is written
+    before every check has passed but Hydra's record of an accepted new run (``.hydra/``)."""
+    resume = cfg.get("resume") if hasattr(cfg, "get") else None
+    if resume:
+        where = Path(str(resume))
+        if (where / "summary.json").exists():
+            raise ConfigError(f"resume={resume}: that run is complete (summary.json exists); nothing to resume")
+        changed = [o for o in _task_overrides() if not o.startswith(("resume=", "hydra.", "hydra/"))]
+        if changed:
+            raise ConfigError(
+                f"resume={resume} continues the run with the config it was started with; these overrides "
+                f"cannot change it: {' '.join(changed)} (start a new run to change them)"
+            )
+        checkpoint = load_latest(where)
+        settings = validate(checkpoint.config)
+        rewind_events(where / "tb", checkpoint.events)
+        return _Opened(settings, where, checkpoint.config, checkpoint)
+    settings = validate(cfg)
+    where = Path(run_dir) if run_dir is not None else _hydra_dir()
+    where.mkdir(parents=True, exist_ok=True)
+    if not run_dir_is_fresh(where):
+        raise ConfigError(f"run directory {where} already holds a run's results; choose a new one")
+    config = OmegaConf.to_container(cfg, resolve=True) if isinstance(cfg, DictConfig) else dict(cfg)
+    config.pop("hydra", None)
+    record_hydra(where, cfg)
+    return _Opened(settings, where, config, None)
+
+
+def _announce(opened: _Opened, out: TextIO) -> None:
+    """The run's first console line: body, neuron, placement, seed and the body's maximum."""
+    settings, checkpoint = opened.settings, opened.checkpoint
+    if settings.quiet:
+        return
+    body = settings.body
+    what = f"resuming {opened.run_dir} from checkpoint {checkpoint.sequence}" if checkpoint else "torchgrow"
+    print(
+        f"{what}: body {body.name} {body.describe()}, neuron {settings.neuron.name}, "
+        f"placement {settings.placement.name}, seed {settings.seed}; {max_text(body.max_fitness)}",
+        file=out,
+        flush=True,
+    )
+
+
 def grow(cfg: DictConfig | dict, run_dir: str | Path | None = None, *, stream: TextIO | None = None) -> dict[str, Any]:
     """Run growth as configured and write its outputs to ``run_dir``; return the summary.
 
@@ -77,93 +147,35 @@ def grow(cfg: DictConfig | dict, run_dir: str | Path | None = None, *, stream: T
     continued from its newest checkpoint, with the config it was started with.
     Raises ``ConfigError`` (or ``CheckpointError``) before any work if something is wrong.
     """
-    out = stream or sys.stdout
-    resume = cfg.get("resume") if hasattr(cfg, "get") else None
-    checkpoint = None
-    if resume:
-        run_dir = Path(str(resume))
-        if (run_dir / "summary.json").exists():
-            raise ConfigError(f"resume={resume}: that run is complete (summary.json exists); nothing to resume")
-        changed = [o for o in _task_overrides() if not o.startswith(("resume=", "hydra.", "hydra/"))]
-        if changed:
-            raise ConfigError(
-                f"resume={resume} continues the run with the config it was started with; these overrides "
-                f"cannot change it: {' '.join(changed)} (start a new run to change them)"
-            )
-        checkpoint = load_latest(run_dir)
-        config = checkpoint.config
-        settings = validate(config)
-        rewind_events(run_dir / "tb", checkpoint.events)
-    else:
-        settings = validate(cfg)
-        run_dir = Path(run_dir) if run_dir is not None else _hydra_dir()
-        run_dir.mkdir(parents=True, exist_ok=True)
-        if not run_dir_is_fresh(run_dir):
-            raise ConfigError(f"run directory {run_dir} already holds a run's results; choose a new one")
-        config = OmegaConf.to_container(cfg, resolve=True) if isinstance(cfg, DictConfig) else dict(cfg)
-        config.pop("hydra", None)
-        record_hydra(run_dir, cfg)
-    out = Tee(out, run_dir / "grow.log")
+    opened = _open(cfg, run_dir)
+    settings, run_dir, checkpoint = opened.settings, opened.run_dir, opened.checkpoint
+    out = Tee(stream or sys.stdout, run_dir / "grow.log")
+    film = Film(run_dir, enabled=settings.film, out=out, quiet=settings.quiet)
+    stage = settings.stages[checkpoint.state.stage if checkpoint else 0]
     dash = Dashboard(
         run_dir / "tb",
-        config,
+        opened.config,
         resumed=checkpoint is not None,
-        max_fitness=_stage(settings, checkpoint.state.stage if checkpoint else 0).body.max_fitness,
+        max_fitness=stage.body.max_fitness,
         history=checkpoint.state.modules if checkpoint else (),
+        snapshot=ModuleSnapshot(settings, film),
     )
-    progress = Progress(quiet=settings.quiet, stream=out, max_fitness=settings.body.max_fitness)
-    ckpt = settings.checkpoint
-    saver = Checkpointer(run_dir, config=config, keep=ckpt.keep, start=checkpoint.sequence if checkpoint else 0)
-    body = settings.body
-    if not settings.quiet:
-        what = f"resuming {run_dir} from checkpoint {checkpoint.sequence}" if checkpoint else "torchgrow"
-        print(
-            f"{what}: body {body.name} {body.describe()}, neuron {settings.neuron.name}, "
-            f"placement {settings.placement.name}, seed {settings.seed}; {_max_text(body.max_fitness)}",
-            file=out,
-            flush=True,
-        )
-
-    shown_stage = [checkpoint.state.stage if checkpoint else -1]
-
-    film = Film(run_dir, enabled=settings.film, out=out, quiet=settings.quiet)
-
-    def on_module(record: ModuleRecord, network: ModularNetwork) -> None:
-        stage = _stage(settings, record.stage)
-        title = f"{len(network.growth_modules)} modules, {_plan(network.module_sizes)}"
-        sim, fig = _legs(stage, network, title)
-        strip = film.shoot(stage.body, network, sim, f"film/module_{record.index:02d}", f"after module {record.index}")
-        dash.module(record, network, fig, film=strip, gait=sim.report(stage.body))
-        progress.module_end(record)
-
-    def on_module_start(index: int, size: int, generations: int, stage: int) -> None:
-        progress.max_fitness = dash.max_fitness = _stage(settings, stage).body.max_fitness
-        if not settings.quiet and len(settings.stages) > 1 and stage != shown_stage[0]:
-            shown_stage[0] = stage
-            st = settings.stages[stage]
-            print(
-                f"stage {stage + 1} ({st.name}): body {st.body.describe()}, placement "
-                f"{st.placement.name}, {_max_text(st.body.max_fitness)}",
-                file=out,
-                flush=True,
-            )
-        progress.module_start(index, size, generations)
-
-    def on_generation(step: int, module_gen: int, es: Any, fitness: torch.Tensor, evals_per_s: float) -> None:
-        dash.generation(step, module_gen, es, fitness, evals_per_s)
-        progress.generation(module_gen, es.best_fitness, float(fitness.mean()), evals_per_s)
-
-    def on_checkpoint(state: GrowthState, generator: torch.Generator) -> None:
-        saver.save(state, generator, flush=dash.writer.flush)
-
+    progress = Progress(
+        quiet=settings.quiet, stream=out, max_fitness=settings.body.max_fitness, stages=len(settings.stages)
+    )
+    saver = Checkpointer(
+        run_dir,
+        config=opened.config,
+        keep=settings.checkpoint.keep,
+        start=checkpoint.sequence if checkpoint else 0,
+        flush=dash.writer.flush,
+    )
+    _announce(opened, out)
     try:
         result = grow_network(
             settings,
-            on_generation=on_generation,
-            on_module=on_module,
-            on_checkpoint=on_checkpoint,
-            on_module_start=on_module_start,
-            checkpoint_every=ckpt.every,
+            observers=[dash, progress, saver],
+            checkpoint_every=settings.checkpoint.every,
             resume=(checkpoint.state, checkpoint.rng) if checkpoint else None,
         )
     except Exception as err:
@@ -174,13 +186,10 @@ def grow(cfg: DictConfig | dict, run_dir: str | Path | None = None, *, stream: T
         ) from err
     progress.close()
     summary = _finish(settings, result, run_dir, out, film)
-    metrics = {
-        "final/best_fitness": summary["best_fitness"],
-        "final/neurons": summary["neurons"],
-    }
+    metrics = {"final/best_fitness": summary["best_fitness"], "final/neurons": summary["neurons"]}
     if summary["max_fitness"]:
         metrics["final/share_of_max"] = summary["best_fitness"] / summary["max_fitness"]
-    dash.close(hparams=key_hparams(config), metrics=metrics)
+    dash.close(hparams=key_hparams(opened.config), metrics=metrics)
     return summary
 
 
@@ -188,37 +197,9 @@ class RunError(RuntimeError):
     """A run failed part-way; its checkpoints are kept and the message says how to resume."""
 
 
-def _stage(settings: Settings, index: int) -> Settings:
-    return settings.for_stage(index) if settings.stages else settings
-
-
-def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO, film: Film) -> dict[str, Any]:
-    settings = _stage(settings, result.stage)  # the top-level fields describe the last stage
+def _summary(settings: Settings, result: GrowthState, network_file: Path, parts: dict, sim: Any) -> dict[str, Any]:
+    """The run's ``summary.json``: fitness, the module history, the network's size, body, stages and gait."""
     network, body = result.network, settings.body
-    title = f"{len(network.growth_modules)} modules, {_plan(network.module_sizes)}, distance {result.best_fitness:g}"
-    sim, fig = _legs(settings, network, title)
-    save_figure(fig, run_dir / "legs.png")
-    film.shoot(body, network, sim, "film", title)
-    save_figure(
-        fitness_per_module_figure(
-            [m.size for m in result.modules], [m.best_fitness for m in result.modules], max_fitness=result.max_fitness
-        ),
-        run_dir / "fitness.png",
-    )
-    network_file = run_dir / "network.json"
-    network_text = network_to_json(
-        network,
-        placement=settings.placement.name,
-        body=body,
-        meta={"seed": settings.seed, "fitness": float(sim.fitness[0])},
-    )
-    atomic_write_text(network_file, network_text)
-    parts = {}
-    for name, part in result.parts.items():  # the networks of earlier isolated stages (8.2, 8.3)
-        path = run_dir / "parts" / f"{_file_name(name)}.json"
-        path.parent.mkdir(exist_ok=True)
-        atomic_write_text(path, network_to_json(part, meta={"seed": settings.seed, "stage": name}))
-        parts[name] = path.relative_to(run_dir).as_posix()
     summary = {
         "best_fitness": result.best_fitness,
         "max_fitness": result.max_fitness,
@@ -244,6 +225,34 @@ def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO
     gait = sim.report(body)
     if gait:  # a legged body's strokes (stride or shuffle); a physics body's distance, speed, flip and hip sweeps
         summary["gait"] = gait
+    return summary
+
+
+def _write_parts(settings: Settings, result: GrowthState, run_dir: Path) -> dict[str, str]:
+    """The networks of earlier isolated stages as ``parts/<stage>.json`` (8.2, 8.3); name -> relative path."""
+    parts = {}
+    for name, part in result.parts.items():
+        path = run_dir / "parts" / f"{_file_name(name)}.json"
+        path.parent.mkdir(exist_ok=True)
+        atomic_write_text(path, network_to_json(part, meta={"seed": settings.seed, "stage": name}))
+        parts[name] = path.relative_to(run_dir).as_posix()
+    return parts
+
+
+def _finish(settings: Settings, result: GrowthState, run_dir: Path, out: TextIO, film: Film) -> dict[str, Any]:
+    """Write the finished run's figures, network file, parts and summary; print its last lines."""
+    settings = settings.for_stage(result.stage)  # the run's files describe its last stage
+    network, body = result.network, settings.body
+    title = f"{len(network.growth_modules)} modules, {_plan(network.module_sizes)}, distance {result.best_fitness:g}"
+    sim, fig = _legs(settings, network, title)
+    save_figure(fig, run_dir / "legs.png")
+    film.shoot(body, network, sim, "film", title)
+    sizes, fitness = [m.size for m in result.modules], [m.best_fitness for m in result.modules]
+    save_figure(fitness_per_module_figure(sizes, fitness, max_fitness=result.max_fitness), run_dir / "fitness.png")
+    network_file = run_dir / "network.json"
+    meta = {"seed": settings.seed, "fitness": float(sim.fitness[0])}
+    atomic_write_text(network_file, network_to_json(network, placement=settings.placement.name, body=body, meta=meta))
+    summary = _summary(settings, result, network_file, _write_parts(settings, result, run_dir), sim)
     atomic_write_text(run_dir / "summary.json", json.dumps(summary, indent=1) + "\n")
     if not settings.quiet:
         print(
@@ -252,14 +261,10 @@ def _finish(settings: Settings, result: GrowthResult, run_dir: Path, out: TextIO
             file=out,
             flush=True,
         )
-        if gait:
-            print(gait_line(gait), file=out, flush=True)
+        if "gait" in summary:
+            print(gait_line(summary["gait"]), file=out, flush=True)
         print(f"run dir: {run_dir.resolve()}", file=out, flush=True)
     return summary
-
-
-def _max_text(max_fitness: float | None) -> str:
-    return "no known maximum (stops by patience)" if max_fitness is None else f"max fitness {max_fitness:g}"
 
 
 def _file_name(name: str) -> str:

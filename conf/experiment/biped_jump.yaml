@@ -1,5 +1,5 @@
 # @package _global_
-# Thesis appendix C.2: biped jumping gait {L,R} in phase, 180 positions, 2:2:2.
+# Thesis appendix C.2: biped jumping gait {L,R} in phase, 180 positions, 2:2:2 (6 neurons).
 # With the thesis' single ES run per module the seeds stop at the jump's common
 # optima (median 225 of 272, seeds 0-4): a 1:1 shuffle from the band's edge, or a
 # steady rhythm that wastes the walk-in. The winning structure (a straight push of

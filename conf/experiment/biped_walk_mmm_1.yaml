@@ -4,7 +4,8 @@
 # stroke counts only after its hip came forward to position 5 since its last stroke.
 # Every module fully connected (6.2: "All the modules were fully connected"), a first
 # module of 2 neurons (one per actuator), then modules of 1 neuron.
-# Thesis: 341 after module 1, 373 after module 3, 377 with six modules (max 430).
+# Thesis: 341 after module 1, 373 after module 3, 377 with six modules (max 430,
+# "14.25 complete strides").
 defaults:
   - override /body: biped
   - override /neuron: mmm

@@ -1,7 +1,8 @@
 # @package _global_
 # Thesis 6.2, Fig. 6-4: as biped_walk_mmm_1 (MMM neurons, 50 positions, knee-lock reset
 # at 5, every module fully connected), but every module has 2 neurons.
-# Thesis: 358 after module 1, 389 after module 2, then +5 and +2: 396 at most (max 430).
+# Thesis: 358 after module 1, 389 after module 2, then +5 and +2: 394 after module 3,
+# 396 at most (max 430).
 defaults:
   - override /body: biped
   - override /neuron: mmm

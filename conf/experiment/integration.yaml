@@ -8,8 +8,9 @@
 # interface network (SADM, free placement) that must act as a 2-to-1 multiplexer: the
 # vision input selects which gait reaches the 2 output neurons. No connection runs from
 # the interface into the earlier networks. Fitness: 1 per output neuron per step that
-# relays the selected gait, 500 steps, both gaits: maximum 2000. Thesis: 2:4:3:5:2 -> 1997,
-# 1500 generations per module, as here (with 300, seeds 0-4 gave 1932, 2000, 1995, 1881, 2000).
+# relays the selected gait, 500 steps, both gaits: maximum 2000. Thesis: 2:4:3:5:2 -> 1997
+# (walk 998, jump 999), 1500 generations per module, as here (with 300, seeds 0-4 gave
+# 1932, 2000, 1995, 1881, 2000).
 defaults:
   - override /body: vision
   - override /neuron: sadm

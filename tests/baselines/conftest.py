@@ -38,7 +38,7 @@ def counted(task: Task) -> tuple[Task, CountingBody]:
     """``task`` on a counting copy of its body (in the settings and in every stage)."""
     body = CountingBody(task.settings.body)
     stages = tuple(replace(st, body=body) for st in task.settings.stages)
-    return Task(task.name, replace(task.settings, body=body, stages=stages)), body
+    return Task(task.name, replace(task.settings, stages=stages)), body
 
 
 @pytest.fixture(scope="session")

@@ -116,7 +116,9 @@ def test_a_tiny_mujoco_run_is_finite_within_budget_and_seeded():
 
 def test_a_converged_search_restarts_with_twice_the_population(small_biped):
     pytest.importorskip("cma")
-    task = Task("flat", replace(small_biped.settings, body=FlatLegs(), stages=()))
+    task = Task(
+        "flat", replace(small_biped.settings, stages=(replace(small_biped.settings.stages[0], body=FlatLegs()),))
+    )
     r = run_cpg(task, seed=1, budget=400)
     pops = r.extra["popsizes"]
     assert pops[0] == 9 and r.extra["restarts"] == len(pops) - 1 >= 2  # 6 genes: 4 + 3 ln 6

@@ -14,7 +14,7 @@ from torchgrow.bodies.integration import IntegrationBody
 from torchgrow.config import validate
 from torchgrow.engine import network_candidates, run_network
 from torchgrow.genome import GenomeSpec, Population
-from torchgrow.growth import grow_network
+from torchgrow.growth import Hooks, grow_network
 from torchgrow.io import network_to_dict, save_network
 from torchgrow.network import ModularNetwork
 from torchgrow.placement import Placement
@@ -116,7 +116,10 @@ def test_the_earlier_networks_are_bit_identical_after_the_interface_grows():
     last: dict[int, str] = {}
     settings = validate(OmegaConf.create(_stages()))
     result = grow_network(
-        settings, on_module=lambda rec, net: last.__setitem__(rec.stage, json.dumps(network_to_dict(net)))
+        settings,
+        observers=[
+            Hooks(module_finished=lambda rec, net: last.__setitem__(rec.stage, json.dumps(network_to_dict(net))))
+        ],
     )
     assert list(result.parts) == ["vision", "walk", "jump"]
     for k, name in enumerate(result.parts):

@@ -55,6 +55,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import torch
@@ -194,6 +195,45 @@ def _named(params: torch.Tensor, lay: Layout) -> dict[str, list[float]]:
     return named
 
 
+class _Scorer:
+    """CMA-ES's fitness function: CMA coordinates scored as CPGs on the body, the best parameters kept (6.5)."""
+
+    def __init__(self, lay: Layout, body: Body, device: torch.device) -> None:
+        self.lay, self.body, self.device = lay, body, device
+        self.best: tuple[float, torch.Tensor | None] = (-float("inf"), None)
+
+    def __call__(self, z: np.ndarray) -> torch.Tensor:
+        """Fitness (P,) of the candidates ``z`` (P, genes) in CMA-ES coordinates."""
+        params = decode(z, self.lay)
+        fitness = evaluate_cpg(params, self.lay, self.body, device=self.device)
+        top = int(fitness.argmax())
+        if float(fitness[top]) > self.best[0]:
+            self.best = (float(fitness[top]), params[top])
+        return fitness
+
+
+def _ipop(
+    cma: Any, score: _Scorer, rng: np.random.Generator, rec: Recorder, base: int, sigma0: float
+) -> tuple[list[int], dict[str, int]]:
+    """IPOP-CMA-ES within the budget: restarts with twice the population, the last what fits (Auger, Hansen 2005).
+
+    Each run draws its cma ``seed`` and then its start point from ``rng``.
+    Returns every run's population and the count of each stop reason.
+    """
+    lay = score.lay
+    pops: list[int] = []
+    stops: dict[str, int] = {}
+    while True:
+        pop = min(base * 2 ** len(pops), rec.remaining)
+        if pop < base or not rec.room_for(pop):
+            break
+        pops.append(pop)
+        opts = cma_options(rng, pop, bounds(lay))
+        x0 = rng.uniform(0.0, 1.0, lay.genes)
+        cma_run(cma, x0, sigma0, opts, rec=rec, popsize=pop, score=score, stops=stops)
+    return pops, stops
+
+
 def run_cpg(
     task: Task,
     *,
@@ -215,34 +255,14 @@ def run_cpg(
     rec = Recorder(budget=budget, max_fitness=task.max_fitness)
     if not rec.room_for(base):
         raise ValueError(f"budget={budget}: one CMA-ES generation of the CPG needs {base} evaluations")
-    device = torch.device(task.settings.device)
+    score = _Scorer(lay, body, torch.device(task.settings.device))
     rng = np.random.default_rng(seed)
     saved = np.random.get_state()
-    best: tuple[float, torch.Tensor | None] = (-float("inf"), None)
-    restarts, pops = -1, []
-    stops: dict[str, int] = {}
     try:
-        while True:
-            pop = min(base * 2 ** (restarts + 1), rec.remaining)
-            if pop < base or not rec.room_for(pop):
-                break
-            restarts += 1
-            pops.append(pop)
-            opts = cma_options(rng, pop, bounds(lay))
-
-            def score(z: np.ndarray) -> torch.Tensor:
-                nonlocal best
-                params = decode(z, lay)
-                fitness = evaluate_cpg(params, lay, body, device=device)
-                top = int(fitness.argmax())
-                if float(fitness[top]) > best[0]:
-                    best = (float(fitness[top]), params[top])
-                return fitness
-
-            x0 = rng.uniform(0.0, 1.0, lay.genes)
-            cma_run(cma, x0, sigma0, opts, rec=rec, popsize=pop, score=score, stops=stops)
+        pops, stops = _ipop(cma, score, rng, rec, base, sigma0)
     finally:
         np.random.set_state(saved)
+    best = score.best[1]
     return rec.result(
         method=method,
         task=task.name,
@@ -254,8 +274,8 @@ def run_cpg(
             "oscillators": lay.legs,
             "genes": lay.genes,
             "popsizes": pops,
-            "restarts": restarts,
+            "restarts": len(pops) - 1,
             "stops": stops,
-            "best": None if best[1] is None else _named(best[1], lay),
+            "best": None if best is None else _named(best, lay),
         },
     )

@@ -29,7 +29,7 @@ import torch
 from torchgrow.baselines.result import BaselineResult, BudgetSpent, Recorder
 from torchgrow.baselines.task import Task
 from torchgrow.es import ESState
-from torchgrow.growth import ModuleRecord, grow_network
+from torchgrow.growth import Hooks, ModuleRecord, grow_network
 from torchgrow.network import ModularNetwork
 
 
@@ -46,7 +46,7 @@ def run_grow(task: Task, *, seed: int, budget: int, method: str = "grow") -> Bas
     frozen: dict[str, Any] = {"neurons": 0, "connections": 0, "best": -float("inf"), "modules": 0}
     current: dict[str, Any] = {"size": 0, "es": None}
 
-    def on_module_start(index: int, size: int, generations: int, stage: int) -> None:
+    def on_module_start(index: int, size: int, generations: int) -> None:
         current["size"], current["es"] = size, None
         if rec.remaining < first:
             raise BudgetSpent(f"{rec.remaining} evaluations left, a new module needs {first}")
@@ -70,7 +70,8 @@ def run_grow(task: Task, *, seed: int, budget: int, method: str = "grow") -> Bas
 
     cut = False
     try:
-        grow_network(settings, on_generation=on_generation, on_module=on_module, on_module_start=on_module_start)
+        hooks = Hooks(module_started=on_module_start, generation=on_generation, module_finished=on_module)
+        grow_network(settings, observers=[hooks])
     except BudgetSpent:
         cut = True
     neurons, connections = frozen["neurons"], frozen["connections"]

@@ -47,6 +47,7 @@ import torch
 from torchgrow.baselines.neat_units import Units, units
 from torchgrow.baselines.result import BaselineResult, BudgetSpent, Recorder
 from torchgrow.baselines.task import Task
+from torchgrow.bodies.base import Body
 from torchgrow.engine import simulate
 
 CONFIG_TEMPLATE = Path(__file__).with_name("neat.cfg")
@@ -91,6 +92,48 @@ def neat_config(
         )
 
 
+class _Scorer:
+    """neat-python's fitness function: a generation's genomes scored as one batch on the body, in budget (6.5)."""
+
+    def __init__(self, rec: Recorder, u: Units, body: Body, device: torch.device) -> None:
+        self.rec, self.u, self.body, self.device = rec, u, body, device
+        self.best: Any = None
+
+    def __call__(self, genomes: list[tuple[int, Any]], cfg: Any) -> None:
+        """Set every genome's fitness; ``BudgetSpent`` once the generation would exceed the budget."""
+        rec = self.rec
+        if not rec.room_for(len(genomes)):
+            raise BudgetSpent(f"{rec.remaining} evaluations left, a generation needs {len(genomes)}")
+        batch = [g for _, g in genomes]
+        fitness = simulate(self.u.to_candidates(batch, cfg, device=self.device), self.u.model, self.body).fitness
+        values = fitness.double().cpu().tolist()
+        for g, f in zip(batch, values, strict=True):
+            g.fitness = f
+        top = max(range(len(batch)), key=values.__getitem__)
+        if self.best is None or values[top] > self.best.fitness:
+            self.best = batch[top]
+        rec.record(len(batch), values[top])
+
+
+def _evolve(neat: Any, config: Any, score: _Scorer, seed: int) -> int:
+    """Run neat-python's population until its threshold or the budget, seeded; return its species count.
+
+    neat-python draws from Python's ``random``: it is seeded with ``seed`` just
+    before the population is made, and its previous state restored afterwards.
+    """
+    saved = random.getstate()
+    try:
+        random.seed(seed)  # neat-python < 2 has no seed argument; 2.x reseeds only when given one
+        population = neat.Population(config)
+        try:
+            population.run(score, None)
+        except BudgetSpent:
+            pass
+        return len(population.species.species)
+    finally:
+        random.setstate(saved)
+
+
 def run_neat(
     task: Task,
     *,
@@ -120,34 +163,9 @@ def run_neat(
     rec = Recorder(budget=budget, max_fitness=task.max_fitness)
     if not rec.room_for(pop_size):
         raise ValueError(f"budget={budget}: one NEAT generation needs {pop_size} evaluations")
-    device = torch.device(task.settings.device)
-    best: list[Any] = [None]
-
-    def fitness_function(genomes: list[tuple[int, Any]], cfg: Any) -> None:
-        if not rec.room_for(len(genomes)):
-            raise BudgetSpent(f"{rec.remaining} evaluations left, a generation needs {len(genomes)}")
-        batch = [g for _, g in genomes]
-        fitness = simulate(u.to_candidates(batch, cfg, device=device), u.model, body).fitness
-        values = fitness.double().cpu().tolist()
-        for g, f in zip(batch, values, strict=True):
-            g.fitness = f
-        top = max(range(len(batch)), key=values.__getitem__)
-        if best[0] is None or values[top] > best[0].fitness:
-            best[0] = batch[top]
-        rec.record(len(batch), values[top])
-
-    saved = random.getstate()
-    try:
-        random.seed(seed)  # neat-python < 2 has no seed argument; 2.x reseeds only when given one
-        population = neat.Population(config)
-        try:
-            population.run(fitness_function, None)
-        except BudgetSpent:
-            pass
-        species = len(population.species.species)
-    finally:
-        random.setstate(saved)
-    genome = best[0]
+    score = _Scorer(rec, u, body, torch.device(task.settings.device))
+    species = _evolve(neat, config, score, seed)
+    genome = score.best
     return rec.result(
         method=method,
         task=task.name,

@@ -106,16 +106,3 @@ class DualGaitBody(Body):
             "dof": self.dof,
             "steps": self.steps,
         }
-
-    def figure(self, positions: torch.Tensor, title: str = ""):
-        """Leg positions under each switch position, one panel per gait (Fig. 7-12); ``positions`` (T, K, legs)."""
-        from torchgrow.figures import gait_panels_figure
-
-        return gait_panels_figure(
-            positions,
-            [f"switch: {g}" for g in self.gaits],
-            contact=self.actuator.contact,
-            full_range=self.actuator.positions,
-            legs=self.legs,
-            title=title,
-        )

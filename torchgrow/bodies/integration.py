@@ -184,9 +184,3 @@ class IntegrationBody(Body):
         if self.networks:
             out["networks"] = {k: network_to_dict(v) for k, v in self.networks.items()}
         return out
-
-    def figure(self, positions: torch.Tensor, title: str = ""):
-        """Outputs against the selected gait's outputs, one panel per gait (Figs. 8-11, 8-12); positions (T, K, 2)."""
-        from torchgrow.figures import relay_figure
-
-        return relay_figure(positions > 0.5, self.targets(), [f"selects {g}" for g in self.gaits], title=title)

@@ -3,7 +3,8 @@
 A legged body is its legs (names), its actuator model and its gait: groups of
 legs that move in phase, the groups in anti-phase (biped walk {L},{R}; biped jump
 {L,R}; quadruped trot {FL,RR},{FR,RL}; pronk {FL,FR,RL,RR}).  A new leg count or
-gait is a config entry.
+gait is a config entry; the known ones and the config's checks are
+``legged_config.py``.
 
 Actuators (5.4).  Each leg's hip (the first, active joint) has positions 0 (fully
 forward) to N (fully back) and moves one position a step: back when its output
@@ -66,44 +67,25 @@ every stroke: 272.  Gaits of more than two groups, or of unequal groups, need
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Any
 
 import torch
 
 from torchgrow.bodies.base import Body, Rollout
 from torchgrow.bodies.gait import gait_metrics
-from torchgrow.bodies.legged_episode import SENSORS, LeggedEpisode
+from torchgrow.bodies.legged_config import (
+    ACTUATORS,
+    GAITS,
+    LEGS,
+    Actuator,
+    actuator_model,
+    check_max_fitness,
+    gait_groups,
+    leg_names,
+    sensor_names,
+)
+from torchgrow.bodies.legged_episode import LeggedEpisode
 from torchgrow.bodies.stride import StrideRule, gait_max_fitness, stride_rule
-
-
-@dataclass(frozen=True)
-class Actuator:
-    """A hip joint: positions 0..``positions`` and the ground-contact range (5.4)."""
-
-    positions: int
-    contact: tuple[int, int]
-
-    def __post_init__(self) -> None:
-        lo, hi = self.contact
-        if not 0 <= lo < hi <= self.positions:
-            raise ValueError(f"ground contact {self.contact} must satisfy 0 <= lo < hi <= {self.positions}")
-
-
-ACTUATORS: dict[tuple[int, int], Actuator] = {
-    (50, 1): Actuator(positions=50, contact=(10, 40)),
-    (180, 1): Actuator(positions=180, contact=(45, 135)),
-    (180, 2): Actuator(positions=180, contact=(63, 117)),
-}
-
-LEGS = {2: ("left", "right"), 4: ("FL", "FR", "RL", "RR")}
-GAITS: dict[str, tuple[tuple[str, ...], ...]] = {
-    "walk": (("left",), ("right",)),
-    "jump": (("left", "right"),),
-    "trot": (("FL", "RR"), ("FR", "RL")),
-    "pronk": (("FL", "FR", "RL", "RR"),),
-    "hop": (("leg",),),
-}
 
 
 def walk_max_fitness(positions: int, lo: int, hi: int, steps: int) -> int:
@@ -139,65 +121,33 @@ class LeggedBody(Body):
         swing: str = "off",
         sensors: list[str] | tuple[str, ...] = (),
     ) -> None:
-        if isinstance(legs, int):
-            if legs not in LEGS:
-                raise ValueError(f"legs={legs}: name the legs for a body of {legs} legs (known counts: 2, 4)")
-            legs = LEGS[legs]
-        self.legs = tuple(str(leg) for leg in legs)
-        if len(set(self.legs)) != len(self.legs) or not self.legs:
-            raise ValueError(f"legs={list(self.legs)}: expected distinct leg names")
-        if isinstance(gait, str):
-            if gait not in GAITS:
-                raise ValueError(f"unknown gait {gait!r}; expected one of: {', '.join(GAITS)} or a list of leg groups")
-            self.gait_name, groups = gait, GAITS[gait]
-        else:
-            self.gait_name, groups = "custom", tuple(tuple(g) for g in gait)
-        flat = [leg for g in groups for leg in g]
-        if sorted(flat) != sorted(self.legs):
-            raise ValueError(
-                f"gait {self.gait_name!r} groups {[list(g) for g in groups]} must use each of the "
-                f"legs {list(self.legs)} exactly once"
-            )
-        self.groups = groups
-        if (actuator, range) not in ACTUATORS:
-            known = ", ".join(f"actuator={a} range={r}" for a, r in ACTUATORS)
-            raise ValueError(f"unknown actuator model actuator={actuator} range={range}; expected one of: {known}")
-        if dof not in (1, 2):
-            raise ValueError(f"dof={dof}: expected 1 (active hip, passive knee) or 2 (active hip and lift)")
-        if steps < 1:
-            raise ValueError(f"steps must be >= 1, got {steps}")
-        if lift_pulse not in (0, 1):
-            raise ValueError(
-                f"lift_pulse={lift_pulse}: expected 1 (a +1 pulse lifts the foot, the biped of 7.3) "
-                "or 0 (a zero pulse lifts it, the quadruped of 7.3)"
-            )
+        """The body of ``legs``, ``gait`` and actuator model, its config checked (``legged_config``)."""
+        self.legs = leg_names(legs)
+        self.gait_name, self.groups = gait_groups(gait, self.legs)
+        model = actuator_model(actuator, range, dof, steps, lift_pulse)
         self.lift_pulse = int(lift_pulse)
-        self.actuator = ACTUATORS[(actuator, range)]
+        self.actuator = model
         stride_rule(self.actuator.contact[0], dof, knee_reset, swing)
         self.knee_reset, self.swing = knee_reset, swing
-        sensors = tuple(str(x) for x in sensors)
-        if any(x not in SENSORS for x in sensors) or len(set(sensors)) != len(sensors):
-            raise ValueError(f"sensors={list(sensors)}: expected distinct names from {', '.join(SENSORS)}, or none")
-        self.sensors = sensors
+        self.sensors = sensor_names(sensors)
         self.actuator_name, self.range, self.dof, self.steps = actuator, range, dof, steps
         self.n_actuators = len(self.legs) * dof
-        self.n_sensors = len(self.legs) * len(sensors)
-        self.stepwise = bool(sensors)  # closed loop: the network hears its hips (legged_episode)
-        n = len(self.legs)
-        group_of = {leg: k for k, g in enumerate(groups) for leg in g}
-        self._group_index = [group_of[leg] for leg in self.legs]
-        self._members = [[i for i, leg in enumerate(self.legs) if group_of[leg] == k] for k, _ in enumerate(groups)]
-        self._relations = max(n - 1, 1)
-        self._per_group = n / len(groups)
-        if max_fitness is not None and max_fitness < 0:
-            raise ValueError(f"max_fitness={max_fitness}: must be >= 0")
-        if max_fitness is None and (len(groups) > 2 or len({len(g) for g in groups}) > 1):
-            raise ValueError(
-                f"gait {self.gait_name!r} has {len(groups)} groups of sizes "
-                f"{[len(g) for g in groups]}: give its max_fitness in the config (the exact maximum "
-                "is computed for 1 or 2 groups of equal size)"
-            )
+        self.n_sensors = len(self.legs) * len(self.sensors)
+        self.stepwise = bool(self.sensors)  # closed loop: the network hears its hips (legged_episode)
+        self._index_groups()
+        check_max_fitness(max_fitness, self.gait_name, self.groups)
         self._max = max_fitness
+
+    def _index_groups(self) -> None:
+        """Each leg's group, each group's legs, and the counts the distance is divided by (5.4)."""
+        n = len(self.legs)
+        group_of = {leg: k for k, g in enumerate(self.groups) for leg in g}
+        self._group_index = [group_of[leg] for leg in self.legs]
+        self._members = [
+            [i for i, leg in enumerate(self.legs) if group_of[leg] == k] for k, _ in enumerate(self.groups)
+        ]
+        self._relations = max(n - 1, 1)
+        self._per_group = n / len(self.groups)
 
     def rollout(self, fire: torch.Tensor) -> Rollout:
         """Move the legs through the commands and score strokes under the gait (5.4, 6.3, 7.3)."""
@@ -350,3 +300,6 @@ class Quadruped(LeggedBody):
 
     def __init__(self, *, legs: list[str] | int = 4, gait: str | list[list[str]] = "trot", **kw) -> None:
         super().__init__(legs=legs, gait=gait, **kw)
+
+
+__all__ = ["ACTUATORS", "GAITS", "LEGS", "Actuator", "Biped", "LeggedBody", "Quadruped", "walk_max_fitness"]

@@ -73,6 +73,13 @@ class StrideRule:
         return (last_rearm > last_disarm)[:-1]
 
 
+_NEG = -1e18
+"""The value of a state the dynamic programme of ``gait_max_fitness`` cannot reach."""
+
+Grid = list[np.ndarray]
+Choice = tuple[tuple[bool, bool], ...]
+
+
 @lru_cache(maxsize=64)
 def gait_max_fitness(
     positions: int,
@@ -96,51 +103,86 @@ def gait_max_fitness(
     sizes = (1,) * groups if isinstance(groups, int) else tuple(groups)
     if len(sizes) not in (1, 2):
         raise ValueError(f"the exact maximum is computed for gaits of 1 or 2 groups, got {len(sizes)}")
-    n = sum(sizes)
-    relations, per_group = max(n - 1, 1), n / len(sizes)
     arms = 2 if rule is not None else 1
     axes = [np.arange(positions + 1)] * len(sizes) + [np.arange(arms) == arms - 1] * len(sizes)
     grids = np.meshgrid(*axes, indexing="ij")
     pos, armed = grids[: len(sizes)], grids[len(sizes) :]
-    neg = -1e18
-    best = np.full(grids[0].shape, neg)
+    best = np.full(grids[0].shape, _NEG)
     best[(0,) * len(sizes) + (arms - 1,) * len(sizes)] = 0.0
     # per group: (moves back, foot down); the swing rule adds the forward move with the foot down
     options = [(True, True), (False, False)] + ([(False, True)] if rule is not None and rule.keep_down else [])
-    moves = []
-    for choice in itertools.product(options, repeat=len(sizes)):
-        back = [b for b, _ in choice]
-        new = [np.clip(g + (1 if b else -1), 0, positions) for g, b in zip(pos, back, strict=True)]
-        push = [(g < positions) if b else np.zeros_like(g, bool) for g, b in zip(pos, back, strict=True)]
-        swing = [np.zeros_like(g, bool) if b else (g > 0) for g, b in zip(pos, back, strict=True)]
-        score = np.zeros(grids[0].shape)
-        for k, (g, b) in enumerate(zip(pos, back, strict=True)):
-            if not b:
-                continue
-            stroke = (g >= lo) & (g + 1 <= hi) & armed[k]
-            holds = (sizes[k] - 1) * push[k] + sum(sizes[j] * swing[j] for j in range(len(sizes)) if j != k)
-            if n == 1:
-                holds = np.ones_like(g)
-            score = score + sizes[k] * stroke * holds / (relations if n > 1 else 1)
-        for k, (g, (b, down)) in enumerate(zip(pos, choice, strict=True)):
-            if not b and down:  # the swing rule's foot put down early: each leg of the group drags
-                score = score - sizes[k] * ((g >= lo + 1) & (g <= hi))
-        if rule is None:
-            new_armed = list(armed)
-        else:
-            new_armed = [
-                (m <= rule.reset) | (a & (b or (rule.keep_down and down)))
-                for m, a, (b, down) in zip(new, armed, choice, strict=True)
-            ]
-        index = tuple(new) + tuple(a.astype(int) if arms > 1 else np.zeros_like(a, int) for a in new_armed)
-        moves.append((np.ravel_multi_index(index, best.shape).ravel(), (score / per_group).ravel()))
+    moves = [
+        _move(choice, pos, armed, sizes, (positions, lo, hi), rule, best.shape)
+        for choice in itertools.product(options, repeat=len(sizes))
+    ]
+    return _best_after(best, moves, steps)
+
+
+def _move(
+    choice: Choice,
+    pos: Grid,
+    armed: Grid,
+    sizes: tuple[int, ...],
+    actuator: tuple[int, int, int],
+    rule: StrideRule | None,
+    shape: tuple[int, ...],
+) -> tuple[np.ndarray, np.ndarray]:
+    """One joint move of the groups from every state: ``(next state's flat index, distance scored)`` (5.4, 6.2).
+
+    ``choice`` gives each group (moves back, foot down); ``actuator`` is
+    ``(positions, lo, hi)``.  The distance is scored as ``LeggedBody.rollout``
+    scores it, divided by the legs per group.
+    """
+    positions, lo, hi = actuator
+    back = [b for b, _ in choice]
+    new = [np.clip(g + (1 if b else -1), 0, positions) for g, b in zip(pos, back, strict=True)]
+    score = _stroke_credit(pos, armed, back, sizes, actuator)
+    for k, (g, (b, down)) in enumerate(zip(pos, choice, strict=True)):
+        if not b and down:  # the swing rule's foot put down early: each leg of the group drags
+            score = score - sizes[k] * ((g >= lo + 1) & (g <= hi))
+    if rule is None:
+        new_armed = list(armed)
+    else:
+        new_armed = [
+            (m <= rule.reset) | (a & (b or (rule.keep_down and down)))
+            for m, a, (b, down) in zip(new, armed, choice, strict=True)
+        ]
+    arms = 2 if rule is not None else 1
+    index = tuple(new) + tuple(a.astype(int) if arms > 1 else np.zeros_like(a, int) for a in new_armed)
+    n = sum(sizes)
+    return np.ravel_multi_index(index, shape).ravel(), (score / (n / len(sizes))).ravel()
+
+
+def _stroke_credit(
+    pos: Grid, armed: Grid, back: list[bool], sizes: tuple[int, ...], actuator: tuple[int, int, int]
+) -> np.ndarray:
+    """The strokes' credit of a move: each group's strokes times the share of its phase relations held (5.4)."""
+    positions, lo, hi = actuator
+    n = sum(sizes)
+    relations = max(n - 1, 1)
+    push = [(g < positions) if b else np.zeros_like(g, bool) for g, b in zip(pos, back, strict=True)]
+    swing = [np.zeros_like(g, bool) if b else (g > 0) for g, b in zip(pos, back, strict=True)]
+    score = np.zeros(pos[0].shape)
+    for k, (g, b) in enumerate(zip(pos, back, strict=True)):
+        if not b:
+            continue
+        stroke = (g >= lo) & (g + 1 <= hi) & armed[k]
+        holds = (sizes[k] - 1) * push[k] + sum(sizes[j] * swing[j] for j in range(len(sizes)) if j != k)
+        if n == 1:
+            holds = np.ones_like(g)
+        score = score + sizes[k] * stroke * holds / (relations if n > 1 else 1)
+    return score
+
+
+def _best_after(start: np.ndarray, moves: list[tuple[np.ndarray, np.ndarray]], steps: int) -> float:
+    """The best distance after ``steps`` moves from the ``start`` values: max-plus steps of the moves (5.4)."""
     target = torch.from_numpy(np.concatenate([idx for idx, _ in moves]))
     gains = torch.from_numpy(np.concatenate([score for _, score in moves]))
     repeats = len(moves)
-    cur = torch.from_numpy(best.ravel())
+    cur = torch.from_numpy(start.ravel())
     for _ in range(steps):
         cand = cur.repeat(repeats) + gains
-        cur = torch.full_like(cur, neg).scatter_reduce_(0, target, cand, reduce="amax")
+        cur = torch.full_like(cur, _NEG).scatter_reduce_(0, target, cand, reduce="amax")
     return float(cur.max())
 
 

@@ -231,12 +231,3 @@ class VisionBody(Body):
         if self.custom:
             out["patterns"] = [{"name": p.name, "pixels": list(p.pixels), "legs": p.legs} for p in self.patterns]
         return out
-
-    def figure(self, positions: torch.Tensor, title: str = ""):
-        """Each pattern beside the leg pattern produced and the target (Figs. 8-4, 8-8, 8-9).
-
-        ``positions`` is one network's rollout positions, (1, K, 4).
-        """
-        from torchgrow.figures import vision_figure
-
-        return vision_figure(self, positions[0] > 0.5, title=title)

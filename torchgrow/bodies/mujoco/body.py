@@ -22,9 +22,10 @@ The whole population is one ``mujoco.batch.Batch``: every candidate its own
 simulation, stepped in native threads, bit-identical at any thread count.
 
 Closed loop (``stepwise``): the engine alternates one batched network step and
-one body step (``start`` -> ``Episode.step``).  The body's sensors, chosen with
-``sensors`` (none by default: the thesis' gait networks are self-oscillating),
-feed the network through the ordinary sensor wiring:
+one body step (``start`` -> ``Episode.step``; the episode is ``episode.py``).
+The body's sensors, chosen with ``sensors`` (none by default: the thesis' gait
+networks are self-oscillating), feed the network through the ordinary sensor
+wiring:
 
 * ``hip``: each hip's measured angle over its range, in [-1, 1];
 * ``contact``: each foot on the ground, +1, or off it, -1;
@@ -37,62 +38,24 @@ scoring, keeping the displacement it had then.  There is no exact maximum
 the hips' measured angles on the counter's scale (0..N), so the leg traces read
 as the step-counting legs' do; ``Rollout.extras`` carries ``flipped``,
 ``distance`` (the torso's final displacement, flipped or not) and ``speed``
-(the fitness per second, m/s).
+(the fitness per second, m/s).  The report counts each leg's strokes
+(``strokes.py``).
 """
 
 from __future__ import annotations
 
-import math
 import os
 from typing import Any
 
 import numpy as np
 import torch
 
-from torchgrow.bodies.base import Body, Episode, Rollout
+from torchgrow.bodies.base import Body, Rollout
+from torchgrow.bodies.mujoco.episode import FLIP_COS, PhysicsEpisode
 from torchgrow.bodies.mujoco.model import TIMESTEP, ModelSpec, biped_spec, build, quadruped_spec
+from torchgrow.bodies.mujoco.strokes import MIN_STROKES, STRIDE_SHARE, power_strokes
 
 SENSORS = ("hip", "contact", "tilt")
-STRIDE_SHARE = 0.25
-"""A backward hip swing counts as a stroke when it covers at least this share of the range (less is a shuffle)."""
-MIN_STROKES = 2
-"""A gait strides when every leg makes at least this many strokes in the episode (one is a lunge)."""
-
-
-def power_strokes(trace: np.ndarray, least: float) -> list[float]:
-    """The backward swings of a hip trace (positions, 0 forward) of at least ``least`` positions (5.4).
-
-    Turning points are found with a hysteresis of ``least / 2`` so that jitter
-    does not split a swing; each swing from a low turning point to the next high
-    one is a stroke if it covers ``least`` or more.  Returns the stroke lengths.
-    """
-    if len(trace) == 0:
-        return []
-    hyst = least / 2
-    out: list[float] = []
-    low = high = float(trace[0])
-    rising = True
-    for v in map(float, trace[1:]):
-        if rising:
-            if v > high:
-                high = v
-            elif high - v >= hyst:  # turned forward: the backward swing low -> high ended
-                if high - low >= least:
-                    out.append(high - low)
-                rising, low = False, v
-        else:
-            if v < low:
-                low = v
-            elif v - low >= hyst:  # turned back
-                rising, high = True, v
-    if rising and high - low >= least:
-        out.append(high - low)
-    return out
-
-
-FLIP_COS = math.cos(math.radians(60.0))
-"""A torso whose up axis has a vertical component below this (tilted past 60 degrees) has flipped."""
-
 
 NEEDS = "the physics bodies need MuJoCo >= 4.0: pip install 'torchgrow[mujoco]'"
 
@@ -283,88 +246,6 @@ class PhysicsLegged(Body):
         }
 
 
-class PhysicsEpisode(Episode):
-    """One closed-loop episode of a physics body: P simulations stepped together (5.4)."""
-
-    def __init__(self, body: PhysicsLegged, batch: int, *, device: torch.device, dtype: torch.dtype) -> None:
-        self.body, self.device, self.dtype = body, device, dtype
-        m = body.model
-        self.sim = body.batch(batch)
-        self.qpos, self.ctrl = self.sim.bind("qpos"), self.sim.bind("ctrl")
-        self.xmat = self.sim.bind("xmat")
-        self.geom_xpos = self.sim.bind("geom_xpos") if "contact" in body.sensors else None
-        self.sim.forward()
-        n = len(body.legs)
-        self.hip_adr = np.array([m.joint(f"{leg}_hip").qposadr[0] for leg in body.legs])
-        self.foot_ids = np.array([m.geom(f"{leg}_foot").id for leg in body.legs])
-        self.foot_size = float(m.geom_size[self.foot_ids[0], 0])
-        self.torso = m.body("torso").id
-        side = np.array([1.0 if leg.y >= 0 else -1.0 for leg in body.spec.legs])
-        self.lift_target = side * body.spec.lift
-        self.lift_counter = np.zeros((batch, n), dtype=np.int64)
-        self.counter = np.zeros((batch, n), dtype=np.int64)
-        self.x0 = self.qpos[:, 0].copy()
-        self.frozen = np.full(batch, np.nan)
-        self.angles: list[np.ndarray] = []
-        self.sensors = self._sensors()
-
-    def _sensors(self) -> torch.Tensor | None:
-        body = self.body
-        if not body.sensors:
-            return None
-        parts = []
-        for name in body.sensors:
-            if name == "hip":
-                parts.append(np.clip(self.qpos[:, self.hip_adr] / body.hip_range, -1.0, 1.0))
-            elif name == "contact":
-                z = self.geom_xpos[:, self.foot_ids, 2]
-                parts.append(np.where(z < self.foot_size + 0.004, 1.0, -1.0))
-            else:  # tilt: the torso's x axis' vertical part (pitch) and y axis' (roll)
-                mat = self.xmat[:, self.torso]
-                parts.append(np.stack([-mat[:, 6], mat[:, 7]], axis=1))
-        return torch.from_numpy(np.concatenate(parts, axis=1)).to(self.device, self.dtype)
-
-    def step(self, fire: torch.Tensor) -> torch.Tensor | None:
-        """Apply one step's commands (P, n_actuators) bool, advance the physics, return the sensors."""
-        body = self.body
-        n = len(body.legs)
-        cmd = fire.detach().to("cpu").numpy()
-        self.counter += np.where(cmd[:, :n], 1, -1)
-        np.clip(self.counter, 0, body.positions, out=self.counter)
-        self.ctrl[:, :n] = self.counter * (2.0 * body.hip_range / body.positions) - body.hip_range
-        if body.dof == 2:
-            lifted = cmd[:, n:] if body.lift_pulse == 1 else ~cmd[:, n:]
-            self.lift_counter += np.where(lifted, 1, -1)
-            np.clip(self.lift_counter, 0, body.lift_positions, out=self.lift_counter)
-            self.ctrl[:, n:] = self.lift_counter * (self.lift_target / body.lift_positions)
-        self.sim.step(nstep=body.substeps)
-        up = self.xmat[:, self.torso, 8]
-        flipping = (up < FLIP_COS) & np.isnan(self.frozen)
-        self.frozen[flipping] = self.qpos[flipping, 0] - self.x0[flipping]
-        self.angles.append(self.qpos[:, self.hip_adr].copy())
-        return self._sensors()
-
-    def finish(self) -> Rollout:
-        """Fitness (P,) in metres, hip traces (T, P, legs) on the counter's scale, extras."""
-        body = self.body
-        moved = self.qpos[:, 0] - self.x0
-        flipped = ~np.isnan(self.frozen)
-        fitness = np.where(flipped, self.frozen, moved)
-        angles = np.stack(self.angles) if self.angles else np.zeros((0, len(self.x0), len(body.legs)))
-        scale = (angles + body.hip_range) * (body.positions / (2.0 * body.hip_range))
-        seconds = max(len(self.angles), 1) * body.seconds_per_step
-        f = torch.from_numpy(fitness.astype(np.float32)).to(self.device)
-        return Rollout(
-            f,
-            torch.from_numpy(scale.astype(np.float32)).to(self.device),
-            extras={
-                "flipped": torch.from_numpy(flipped).to(self.device),
-                "distance": torch.from_numpy(moved.astype(np.float32)).to(self.device),
-                "speed": f / seconds,
-            },
-        )
-
-
 class MujocoQuadruped(PhysicsLegged):
     """Four legs FL, FR, RL, RR on a box torso; hips (and lifts with 2 DOF) on the thesis' actuator (6.3, 7.3)."""
 
@@ -378,3 +259,18 @@ class MujocoBiped(PhysicsLegged):
     name = "mujoco_biped"
     spec_of = staticmethod(biped_spec)
     dofs = (1,)
+
+
+__all__ = [
+    "FLIP_COS",
+    "MIN_STROKES",
+    "NEEDS",
+    "SENSORS",
+    "STRIDE_SHARE",
+    "MujocoBiped",
+    "MujocoQuadruped",
+    "PhysicsEpisode",
+    "PhysicsLegged",
+    "mujoco_available",
+    "power_strokes",
+]
