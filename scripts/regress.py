@@ -4,7 +4,8 @@
 runs each experiment (default: the quick ones below) on each seed with
 ``scripts/grow.py +experiment=NAME seed=S`` and writes MANIFEST: per run the
 SHA-256 of ``network.json`` and of ``summary.json`` less its ``wall_s`` (keys
-sorted).  ``python scripts/regress.py check MANIFEST`` reruns the manifest's
+sorted).  ``record --from RUNS`` hashes finished runs laid out as ``RUNS/EXPERIMENT/seedS``
+(``scripts/reproduce.py``'s layout) instead.  ``python scripts/regress.py check MANIFEST`` reruns the manifest's
 runs and lists every one whose hashes differ; it exits 1 if any does.
 
 Record before a refactor, check after it: a refactor that changes no number
@@ -93,6 +94,12 @@ def main() -> None:
     ap.add_argument("experiments", nargs="*", metavar="EXPERIMENT", help="record only; default: the quick ones")
     ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1])
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument(
+        "--from",
+        dest="runs",
+        type=Path,
+        help="record only: hash the finished runs RUNS/EXPERIMENT/seedS (scripts/reproduce.py's) instead",
+    )
     args = ap.parse_intermixed_args()
     if args.mode == "record":
         unknown = sorted(set(args.experiments) - set(EXPERIMENTS))
@@ -101,7 +108,16 @@ def main() -> None:
         if args.manifest.exists():
             ap.error(f"{args.manifest} exists; record refuses to overwrite it (check it, or name a new file)")
         keys = [f"{n}/seed{s}" for n in args.experiments or QUICK for s in args.seeds]
-        args.manifest.write_text(json.dumps(run_all(keys, args.jobs), indent=1, sort_keys=True) + "\n")
+        if args.runs is not None:
+            missing = [k for k in keys if not (args.runs / k / "summary.json").is_file()]
+            if missing:
+                ap.error(
+                    f"--from {args.runs}: no finished run {missing[0]} (expected {args.runs}/{missing[0]}/summary.json)"
+                )
+            digests = {k: digest(args.runs / k) for k in keys}
+        else:
+            digests = run_all(keys, args.jobs)
+        args.manifest.write_text(json.dumps(digests, indent=1, sort_keys=True) + "\n")
         print(f"recorded {len(keys)} runs into {args.manifest}")
         return
     if not args.manifest.is_file():

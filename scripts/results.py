@@ -18,7 +18,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from torchgrow.report.page import write_block, write_page
+from torchgrow.report.page import write_block, write_page, write_sections
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -46,7 +46,16 @@ def main() -> None:
         choices=["strides"],
         help="write RUNS' experiments into this generated block of the page and leave the rest as it is",
     )
+    ap.add_argument(
+        "--sections",
+        action="store_true",
+        help="rewrite only the sections of RUNS' experiments in place and leave the rest of the page as it is",
+    )
     args = ap.parse_args()
+    if args.sections:
+        n = write_sections(args.runs, args.doc, args.img)
+        print(f"rewrote the sections of {n} experiments in {args.doc}")
+        return
     if args.block:
         n = write_block(args.runs, args.doc, args.img, args.block)
         print(f"wrote the {args.block} block of {args.doc} ({n} experiments)")

@@ -271,3 +271,37 @@ def test_the_script_is_a_thin_wrapper_that_shows_its_usage(capsys, monkeypatch):
     assert done.value.code == 0
     out = capsys.readouterr().out
     assert out.startswith("usage: results.py [-h]") and "--block {strides}" in out and "RUNS" in out.upper()
+
+
+def test_replace_section_rewrites_one_experiment_and_leaves_the_rest():
+    from torchgrow.report.page import replace_section
+
+    page = "\n".join(
+        [
+            "## Reproductions",
+            "",
+            "### `a` (thesis 1)",
+            "old a",
+            "",
+            "### `ab` (thesis 2)",
+            "old ab",
+            "## Baselines",
+            "### `a`",
+            "table a",
+        ]
+    )
+    out = replace_section(page, "a", ["### `a` (thesis 1)", "new a", ""])
+    assert out.split("\n") == [
+        "## Reproductions",
+        "",
+        "### `a` (thesis 1)",
+        "new a",
+        "",
+        "### `ab` (thesis 2)",
+        "old ab",
+        "## Baselines",
+        "### `a`",
+        "table a",
+    ]
+    with pytest.raises(ValueError, match="no section for 'c'"):
+        replace_section(page, "c", [])

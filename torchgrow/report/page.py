@@ -3,7 +3,8 @@
 ``write_page`` writes the whole page: the hand-written preamble, a section per
 experiment (``torchgrow.report.experiments``), the baseline comparisons and the
 engine speed, keeping the generated blocks written from other runs (physics,
-strides).  ``write_block`` rewrites one such block and leaves the rest as it is.
+strides).  ``write_block`` rewrites one such block and leaves the rest as it is;
+``write_sections`` rewrites only the sections of the experiments it is given.
 """
 
 from __future__ import annotations
@@ -32,6 +33,29 @@ def write_block(runs_dir: Path, doc: Path, img_dir: Path, block: str) -> int:
     for d in exps:
         lines += experiment_section(d.name, load_runs(d), img_dir, doc.parent)
     replace_block(doc, lines, block)
+    return len(exps)
+
+
+def replace_section(text: str, name: str, lines: list[str]) -> str:
+    """``text`` with experiment ``name``'s section (its ``### `name` `` heading up to the next heading) replaced.
+
+    Raises ``ValueError`` if the page has no such section (a new experiment needs the whole page written).
+    """
+    rows = text.split("\n")
+    start = next((k for k, row in enumerate(rows) if row.startswith(f"### `{name}` ")), None)
+    if start is None:
+        raise ValueError(f"the page has no section for {name!r}; write the whole page (scripts/results.py RUNS)")
+    end = next((k for k in range(start + 1, len(rows)) if rows[k].startswith(("### ", "## ", "<!-- "))), len(rows))
+    return "\n".join([*rows[:start], *lines, *rows[end:]])
+
+
+def write_sections(runs_dir: Path, doc: Path, img_dir: Path) -> int:
+    """Rewrite the sections of ``runs_dir``'s experiments in place, leaving the rest of ``doc``; how many."""
+    exps = experiments(runs_dir)
+    text = doc.read_text()
+    for d in exps:
+        text = replace_section(text, d.name, experiment_section(d.name, load_runs(d), img_dir, doc.parent))
+    doc.write_text(text)
     return len(exps)
 
 
