@@ -6,6 +6,7 @@ defaults:
   - neuron: sadm
   - placement: free
   - es: default
+  - evaluator: local   # ray: a physics body's generations over Ray actors (docs/cluster.md)
   - override hydra/job_logging: none   # the run's lines go to its grow.log (torchgrow.run.Tee)
   - _self_
 

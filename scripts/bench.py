@@ -1,7 +1,7 @@
 """Benchmark one generation of the batched engine against pure Python, neat-python and raw MuJoCo.
 
 ``python scripts/bench.py [--json] [--candidates 700] [--steps 500] [--python-candidates 14]
-[--neat-candidates 14] [--physics/--no-physics] [--threads 2]``
+[--neat-candidates 14] [--physics/--no-physics] [--threads 2] [--ray-actors 2]``
 
 For networks of 7, 23 and 35 SADM neurons it times one generation -- decoding
 and simulating ``--candidates`` candidate new modules for ``--steps`` steps --
@@ -13,7 +13,10 @@ with ``torchgrow.engine``:
 * with ``--physics`` (the default), closed loop on ``mujoco_quadruped`` (dof 1,
   2 substeps, ``--threads`` MuJoCo threads), beside the raw ``mujoco.batch``
   time of the same controls, as the overhead ``(generation - physics) / physics``
-  (target <= 25%).
+  (target <= 25%);
+* with ``--ray-actors N`` (default 2; 0 skips it; needs ``torchgrow[ray]``), the
+  same physics generation over N Ray actors of one MuJoCo thread each beside
+  the local evaluator on ``--threads`` threads, as a ratio (``torchgrow.bench_ray``).
 
 Prints a table, or with ``--json`` a JSON object (``torchgrow.bench.run``).
 The logic lives in ``torchgrow.bench``.
@@ -22,11 +25,30 @@ The logic lives in ``torchgrow.bench``.
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import json
 
 from torchgrow.bench import PLANS, build, python_fitness, run, table
 
 __all__ = ["PLANS", "build", "main", "python_fitness"]
+
+
+def _ray(args: argparse.Namespace, result: dict) -> list[str]:
+    """Add the Ray comparison to ``result`` (``torchgrow.bench_ray``); its table lines."""
+    if importlib.util.find_spec("ray") is None:
+        result["ray"] = "not installed (pip install 'torchgrow[ray]')"
+        return []
+    from torchgrow.bench_ray import bench_ray, ray_table
+
+    result |= bench_ray(
+        args.candidates,
+        args.steps,
+        actors=args.ray_actors,
+        threads=args.threads,
+        size=min(args.sizes),
+        repeats=args.ray_repeats,
+    )
+    return ray_table(result)
 
 
 def main() -> None:
@@ -42,6 +64,8 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=2, help="MuJoCo threads of the physics body")
     ap.add_argument("--physics-repeats", type=int, default=3, help="timed physics generations (and raw runs)")
     ap.add_argument("--sizes", type=int, nargs="+", default=sorted(PLANS), choices=sorted(PLANS))
+    ap.add_argument("--ray-actors", type=int, default=2, help="Ray actors for the physics generation (0: skip)")
+    ap.add_argument("--ray-repeats", type=int, default=1, help="timed generations over Ray (and locally)")
     args = ap.parse_args()
     result = run(
         sizes=args.sizes,
@@ -54,7 +78,8 @@ def main() -> None:
         threads=args.threads,
         physics_repeats=args.physics_repeats,
     )
-    print(json.dumps(result, indent=1) if args.json else table(result))
+    lines = _ray(args, result) if args.physics and args.ray_actors > 0 else []
+    print(json.dumps(result, indent=1) if args.json else "\n".join([table(result), *lines]))
 
 
 if __name__ == "__main__":

@@ -8,8 +8,8 @@ can fail, the module plan against the body included, runs here. a bad one raises
 whose message names the key, the value and what is allowed.  The groups are
 ``body`` (registry in ``torchgrow.bodies``), ``neuron`` (``torchgrow.neurons``:
 ``name`` plus an initial range per parameter, inside the parameter's bounds),
-``placement`` (``free``, ``rear``, ``front``), ``es`` (``MuPlusLambda``) and
-``growth`` (the module plan and stopping rules).
+``placement`` (``free``, ``rear``, ``front``), ``es`` (``MuPlusLambda``), ``growth``
+(the module plan and stopping rules) and ``evaluator`` (``torchgrow.evaluator.check``).
 """
 
 from __future__ import annotations
@@ -24,6 +24,8 @@ from omegaconf import DictConfig, OmegaConf
 import torchgrow.schema  # noqa: F401 -- registers the config schemas with Hydra
 from torchgrow.bodies import BODIES, Body, make_body
 from torchgrow.es import TIES, MuPlusLambda
+from torchgrow.evaluator.check import evaluator_plan
+from torchgrow.evaluator.plan import EvaluatorPlan
 from torchgrow.neurons import NEURONS, NeuronModel
 from torchgrow.placement import PLACEMENTS, Placement
 from torchgrow.plan import CheckpointPlan, GrowthPlan
@@ -288,6 +290,15 @@ def _checkpoint(cfg: DictConfig | dict) -> CheckpointPlan:
     )
 
 
+def _evaluator(cfg: DictConfig | dict, stages: tuple[Stage, ...]) -> EvaluatorPlan:
+    """The ``evaluator`` group for a run on ``stages`` (``torchgrow.evaluator.check``); none given: local."""
+    data = _container(cfg, "evaluator") if cfg.get("evaluator") is not None else None
+    try:
+        return evaluator_plan(data, [stage.body for stage in stages])
+    except ValueError as err:
+        raise ConfigError(str(err)) from None
+
+
 def _defaults(cls: type) -> dict[str, Any]:
     """The field defaults of the frozen dataclass ``cls``: the one place each default is written."""
     return {f.name: f.default for f in fields(cls)}
@@ -309,6 +320,7 @@ def validate(cfg: DictConfig | dict) -> Settings:
         "checkpoint",
         "resume",
         "stages",
+        "evaluator",
     }
     keys = set(cfg.keys())
     _unknown("config", {k: None for k in keys}, top)
@@ -332,4 +344,5 @@ def validate(cfg: DictConfig | dict) -> Settings:
         es=es,
         ranges=ranges,
     )
-    return Settings(model, _stages(cfg, run), seed, device, quiet, checkpoint, film)
+    stages = _stages(cfg, run)
+    return Settings(model, stages, seed, device, quiet, checkpoint, film, _evaluator(cfg, stages))

@@ -6,7 +6,8 @@ naming the key and the value.  Ranges and cross-field rules (alpha < 1, more
 children than zero, ...) are checked next by ``torchgrow.config.validate``.
 The schemas live in the ConfigStore group ``schema/`` (``schema/body/legged``,
 ``schema/body/vision``, ``schema/body/dual_gait``, ``schema/body/integration``, ``schema/body/physics``,
-``schema/neuron/{sadm,mmm,mp}``, ``schema/placement/placement``, ``schema/es/es``),
+``schema/neuron/{sadm,mmm,mp}``, ``schema/placement/placement``, ``schema/es/es``,
+``schema/evaluator/evaluator``),
 so they do not show up as options of the groups they check; each YAML option
 names its schema in its defaults list (``- /schema/body/biped@_here_``), and
 ``torchgrow_schema`` types the top level (``growth``, ``checkpoint``, ``seed``,
@@ -22,6 +23,7 @@ from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING
 
 from torchgrow.es import MuPlusLambda
+from torchgrow.evaluator.plan import EvaluatorPlan
 from torchgrow.neurons import NEURONS, NeuronModel
 from torchgrow.plan import CheckpointPlan, GrowthPlan
 
@@ -135,6 +137,7 @@ class PlacementSchema:
 ESSchema = schema_of(MuPlusLambda, "ESSchema")  # ``es=default``: the (mu + lambda) ES (5.3)
 GrowthSchema = schema_of(GrowthPlan, "GrowthSchema")  # ``growth``: the module plan and stopping rules (5.6)
 CheckpointSchema = schema_of(CheckpointPlan, "CheckpointSchema")  # ``checkpoint``: when and how many
+EvaluatorSchema = schema_of(EvaluatorPlan, "EvaluatorSchema")  # ``evaluator=local|ray``: where a generation is scored
 
 
 @dataclass
@@ -145,6 +148,7 @@ class TorchgrowSchema:
     neuron: Any = MISSING
     placement: Any = MISSING
     es: Any = MISSING
+    evaluator: Any = MISSING
     growth: GrowthSchema = field(default_factory=GrowthSchema)
     checkpoint: CheckpointSchema = field(default_factory=CheckpointSchema)
     seed: int = 0
@@ -168,6 +172,7 @@ def register() -> None:
         cs.store(group="schema/neuron", name=model.name, node=neuron_schema(model))
     cs.store(group="schema/placement", name="placement", node=PlacementSchema)
     cs.store(group="schema/es", name="es", node=ESSchema)
+    cs.store(group="schema/evaluator", name="evaluator", node=EvaluatorSchema)
 
 
 register()

@@ -9,9 +9,11 @@ carries the run's.
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from typing import Any
 
 from torchgrow.bodies.base import Body
 from torchgrow.es import MuPlusLambda
+from torchgrow.evaluator.plan import EvaluatorPlan
 from torchgrow.neurons import NeuronModel
 from torchgrow.placement import Placement
 from torchgrow.plan import CheckpointPlan, GrowthPlan
@@ -47,6 +49,18 @@ class Stage:
     copies: int = 1
 
 
+class _FirstStage:
+    """A read-only view of the first stage's field of the same name (``Settings.body`` is ``stages[0].body``)."""
+
+    def __set_name__(self, owner: type, name: str) -> None:
+        self.name = name
+
+    def __get__(self, settings: Settings | None, owner: type | None = None) -> Any:
+        if settings is None:
+            return self
+        return getattr(settings.stages[0], self.name)
+
+
 @dataclass(frozen=True)
 class Settings:
     """A validated run configuration: its stages resolved, its objects built.
@@ -54,6 +68,7 @@ class Settings:
     ``stages`` is the whole curriculum (one stage, ``main``, when the config
     names none); ``body``, ``placement``, ``growth``, ``es`` and ``init_ranges``
     are the first stage's; ``for_stage(k)`` is stage k alone as a one-stage run.
+    ``evaluator``: where each generation is scored (``local``, or ``ray`` actors).
     """
 
     neuron: NeuronModel
@@ -63,31 +78,13 @@ class Settings:
     quiet: bool = False
     checkpoint: CheckpointPlan = CheckpointPlan()
     film: bool = True
+    evaluator: EvaluatorPlan = EvaluatorPlan()
 
-    @property
-    def body(self) -> Body:
-        """The first stage's body."""
-        return self.stages[0].body
-
-    @property
-    def placement(self) -> Placement:
-        """The first stage's placement policy."""
-        return self.stages[0].placement
-
-    @property
-    def growth(self) -> GrowthPlan:
-        """The first stage's module plan."""
-        return self.stages[0].growth
-
-    @property
-    def es(self) -> MuPlusLambda:
-        """The first stage's ES."""
-        return self.stages[0].es
-
-    @property
-    def init_ranges(self) -> dict[str, tuple[float, float]]:
-        """The first stage's initial neuron parameter ranges."""
-        return self.stages[0].init_ranges
+    body = _FirstStage()
+    placement = _FirstStage()
+    growth = _FirstStage()
+    es = _FirstStage()
+    init_ranges = _FirstStage()
 
     def for_stage(self, index: int) -> Settings:
         """Stage ``index`` alone: the settings of a one-stage run on its body, plan and ES."""

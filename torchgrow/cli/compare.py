@@ -25,8 +25,10 @@ Settings are ``key=value`` words:
   lists may use, ``Task.plan_budget``: 92100 for the biped walk, 184200 for
   the trot, 242800 for the vision task, 23040 for the MuJoCo trot);
 * ``out=DIR`` (default ``runs/compare/<task>``); ``device=cpu|cuda``;
-* ``jobs=N`` (default 1): run N method x seed runs at a time, each in its own
-  worker process with one torch thread.  The batched engine's tensors are small
+* ``jobs=N`` (default 1): run N method x seed runs at a time through joblib
+  (``torchgrow.cli.schedule``), each in a worker process with one torch thread;
+  ``backend=loky`` (default: this machine) or ``backend=ray`` (joblib's Ray
+  backend: the cluster ``RAY_ADDRESS`` names, or a local Ray).  The batched engine's tensors are small
   (hundreds of candidates by tens of neurons), so two single-threaded runs on
   two cores do about twice the work of one run on both.  Every run draws only
   from its own seeded generators, so its numbers do not depend on ``jobs``
@@ -43,13 +45,11 @@ any run starts.
 from __future__ import annotations
 
 import argparse
-import contextlib
 import importlib.util
 import os
 import shlex
 import sys
 import time
-from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TextIO
@@ -58,12 +58,13 @@ from torchgrow.atomic import atomic_write_text
 from torchgrow.baselines import DEFAULT_METHODS, METHODS, TASKS, BaselineResult, Task, load_task
 from torchgrow.baselines.figure import comparison_figure
 from torchgrow.baselines.report import curves_csv, markdown, runs_csv
+from torchgrow.cli.schedule import BACKENDS, run_parallel
 from torchgrow.config import ConfigError
 from torchgrow.figures import save_figure
 
 OUTPUTS = ("compare.csv", "compare_curves.csv", "compare.md", "compare.png")
-KEYS = ("task", "methods", "seeds", "budget", "out", "device", "jobs")
-THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+KEYS = ("task", "methods", "seeds", "budget", "out", "device", "jobs", "backend")
+__all__ = ["KEYS", "OUTPUTS", "Plan", "compare", "plan", "run", "worker_overrides", "write"]
 QUICK = {"seeds": "0,1", "budget": "2100"}
 DEFAULT_SEEDS = "0-4"
 
@@ -83,6 +84,7 @@ class Plan:
     out: Path
     jobs: int = 1
     overrides: tuple[str, ...] = ()
+    backend: str = "loky"
 
 
 def _words(words: list[str]) -> dict[str, str]:
@@ -178,7 +180,12 @@ def plan(words: list[str], *, quick: bool = False) -> Plan:
         jobs = 0
     if jobs < 1:
         raise CompareError(f"jobs={jobs_text!r}: expected a whole number of worker processes >= 1")
-    return Plan(task, methods, seeds, budget, out, jobs, tuple(overrides))
+    backend = values.get("backend", "loky")
+    if backend not in BACKENDS:
+        raise CompareError(f"backend={backend!r}: expected one of: {', '.join(BACKENDS)} (joblib's backend)")
+    if backend == "ray" and importlib.util.find_spec("ray") is None:
+        raise CompareError("backend=ray needs the ray package: pip install 'torchgrow[ray]'")
+    return Plan(task, methods, seeds, budget, out, jobs, tuple(overrides), backend)
 
 
 def _line(r: BaselineResult) -> str:
@@ -201,72 +208,22 @@ def worker_overrides(p: Plan) -> tuple[str, ...]:
     return p.overrides
 
 
-_WORKER_TASK: Task | None = None
-
-
-def _worker_init(name: str, overrides: tuple[str, ...]) -> None:
-    """A worker process: one torch thread, and the task composed once."""
-    import torch
-
-    global _WORKER_TASK
-    torch.set_num_threads(1)
-    _WORKER_TASK = load_task(name, overrides=list(overrides))
-
-
-def _worker_run(method: str, seed: int, budget: int) -> BaselineResult:
-    assert _WORKER_TASK is not None
-    return METHODS[method](_WORKER_TASK, seed=seed, budget=budget)
-
-
-@contextlib.contextmanager
-def _one_thread_each() -> Iterator[None]:
-    """Spawned workers inherit one BLAS / OpenMP thread each (numpy reads these when it loads; cma uses numpy)."""
-    saved = {k: os.environ.get(k) for k in THREAD_VARIABLES}
-    os.environ.update({k: "1" for k in THREAD_VARIABLES})
-    try:
-        yield
-    finally:
-        for k, v in saved.items():
-            if v is None:
-                os.environ.pop(k, None)
-            else:
-                os.environ[k] = v
-
-
 def compare(p: Plan, *, stream: TextIO | None = None) -> list[BaselineResult]:
-    """Run every method on every seed of ``p`` (``p.jobs`` at a time), printing one line per run (6.5)."""
+    """Run every method on every seed of ``p`` (``p.jobs`` at a time, through joblib), one line per run (6.5)."""
     out = stream or sys.stdout
     runs = [(method, seed) for method in p.methods for seed in p.seeds]
-    if p.jobs == 1:
+    if p.jobs == 1 and p.backend == "loky":
         results = []
         for method, seed in runs:
             results.append(METHODS[method](p.task, seed=seed, budget=p.budget))
             print(_line(results[-1]), file=out, flush=True)
         return results
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor, as_completed
 
-    context = multiprocessing.get_context("spawn")  # a clean interpreter: no forked torch thread pools
-    done: dict[tuple[str, int], BaselineResult] = {}
-    with (
-        _one_thread_each(),
-        ProcessPoolExecutor(
-            max_workers=min(p.jobs, len(runs)),
-            mp_context=context,
-            initializer=_worker_init,
-            initargs=(p.task.name, worker_overrides(p)),
-        ) as pool,
-    ):
-        futures = {pool.submit(_worker_run, m, s, p.budget): (m, s) for m, s in runs}
-        try:
-            for future in as_completed(futures):
-                r = future.result()
-                done[futures[future]] = r
-                print(_line(r), file=out, flush=True)
-        except BaseException:  # a failed run (or Ctrl-C) stops the comparison: no queued run starts
-            pool.shutdown(wait=False, cancel_futures=True)
-            raise
-    return [done[key] for key in runs]
+    def done(r: BaselineResult) -> None:
+        print(_line(r), file=out, flush=True)
+
+    overrides = worker_overrides(p)
+    return run_parallel(p.task.name, overrides, runs, p.budget, jobs=p.jobs, backend=p.backend, done=done)
 
 
 def write(p: Plan, results: list[BaselineResult], *, command: str, total_s: float | None = None) -> list[Path]:

@@ -30,6 +30,7 @@ from collections.abc import Sequence
 
 import torch
 
+from torchgrow.evaluator import Scorer, open_evaluator
 from torchgrow.genome import GenomeSpec
 from torchgrow.growth.module import (
     attempt_over,
@@ -63,13 +64,16 @@ def grow_network(
     ``checkpoint`` event comes at the start, every ``checkpoint_every``
     generations (0: never mid-module), after every module and stage, and at the
     end.  ``resume=(state, generator_state)`` continues a checkpointed run exactly.
+    ``settings.evaluator`` says where each generation is scored (``evaluator=ray``:
+    a Ray pool held for the whole call; the numbers are the local ones).
     """
     watch = Observers(observers)
     generator = torch.Generator(device=settings.device).manual_seed(settings.seed)
     state = _begin(settings, watch, generator, network, resume)
-    loop = _Loop(settings, state, watch, generator, checkpoint_every)
-    while not state.done:
-        loop.step()
+    with open_evaluator(settings.evaluator) as scorer:
+        loop = _Loop(settings, state, watch, generator, checkpoint_every, scorer)
+        while not state.done:
+            loop.step()
     return state
 
 
@@ -101,9 +105,16 @@ class _Loop:
     """One pass of the loop a call: a stage ends, a module starts, finishes, restarts, or evolves a generation."""
 
     def __init__(
-        self, settings: Settings, state: GrowthState, watch: GrowthObserver, generator: torch.Generator, every: int
+        self,
+        settings: Settings,
+        state: GrowthState,
+        watch: GrowthObserver,
+        generator: torch.Generator,
+        every: int,
+        scorer: Scorer | None = None,
     ) -> None:
         self.settings, self.state, self.watch, self.generator, self.every = settings, state, watch, generator, every
+        self.scorer = scorer
         cur = state.current
         self.step_no = state.generations + (cur.generations + 1 if cur else 0)
         stage = settings.stages[state.stage]
@@ -127,7 +138,7 @@ class _Loop:
             size = stage.growth.size_of(len(state.stage_modules()))
             self.watch.module_started(len(state.modules) + 1, size, stage.growth.generations)
             self.body = module_body(state, stage)
-            self.spec, fitness = start_module(state, stage, self.body, self.generator, device)
+            self.spec, fitness = start_module(state, stage, self.body, self.generator, device, self.scorer)
         elif module_done(cur, stage.growth, self.body):
             assert self.spec is not None
             record = finish_module(state, self.spec)
@@ -136,10 +147,10 @@ class _Loop:
             return
         elif attempt_over(cur, stage.growth, self.body):
             assert self.spec is not None
-            fitness = restart_module(cur, self.spec, stage, self.body, self.generator, device)
+            fitness = restart_module(cur, self.spec, stage, self.body, self.generator, device, self.scorer)
         else:
             assert self.spec is not None
-            fitness = next_generation(cur, self.spec, stage, self.body, self.generator)
+            fitness = next_generation(cur, self.spec, stage, self.body, self.generator, self.scorer)
         self._report(fitness, time.perf_counter() - t0)
 
     def _report(self, fitness: torch.Tensor, elapsed: float) -> None:

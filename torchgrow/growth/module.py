@@ -16,6 +16,7 @@ import torch
 from torchgrow.bodies.base import Body
 from torchgrow.engine import FitnessError, evaluate
 from torchgrow.es import ESState
+from torchgrow.evaluator import Scorer
 from torchgrow.genome import GenomeSpec, Population
 from torchgrow.growth.records import GrowthState, ModuleProgress, ModuleRecord
 from torchgrow.plan import GrowthPlan
@@ -38,10 +39,13 @@ def at_maximum(best: float, max_fitness: float | None) -> bool:
     return best >= max_fitness - FITNESS_RTOL * max(1.0, abs(max_fitness))
 
 
-def score(spec: GenomeSpec, pop: Population, body: Body, where: str) -> torch.Tensor:
-    """The population's fitness on ``body``; a bad fitness names the module and generation ``where``."""
+def score(spec: GenomeSpec, pop: Population, body: Body, where: str, scorer: Scorer | None = None) -> torch.Tensor:
+    """The population's fitness on ``body``; a bad fitness names the module and generation ``where``.
+
+    ``scorer``: the run's evaluator (``evaluator=ray``: a Ray pool); None scores here (``evaluate``).
+    """
     try:
-        return evaluate(spec, pop, body)
+        return evaluate(spec, pop, body) if scorer is None else scorer(spec, pop, body)
     except FitnessError as err:
         raise FitnessError(f"{err} ({where})") from None
 
@@ -62,22 +66,34 @@ def module_spec(state: GrowthState, stage: Stage, size: int, body: Body) -> Geno
 
 
 def first_population(
-    spec: GenomeSpec, stage: Stage, body: Body, generator: torch.Generator, device: str, where: str
+    spec: GenomeSpec,
+    stage: Stage,
+    body: Body,
+    generator: torch.Generator,
+    device: str,
+    where: str,
+    scorer: Scorer | None = None,
 ) -> tuple[Population, torch.Tensor, ESState]:
     """A fresh random population for ``spec``, evaluated on ``body``, and its elite (5.3)."""
     pop = stage.es.init(spec, generator, torch.device(device))
-    fitness = score(spec, pop, body, where)
+    fitness = score(spec, pop, body, where, scorer)
     return pop, fitness, stage.es.tell(None, pop, fitness)
 
 
 def start_module(
-    state: GrowthState, stage: Stage, body: Body, generator: torch.Generator, device: str
+    state: GrowthState,
+    stage: Stage,
+    body: Body,
+    generator: torch.Generator,
+    device: str,
+    scorer: Scorer | None = None,
 ) -> tuple[GenomeSpec, torch.Tensor]:
     """Add the plan's next module as ``state.current``: its spec and its first population's fitness."""
     index = len(state.modules)
     size = stage.growth.size_of(len(state.stage_modules()))
     spec = module_spec(state, stage, size, body)
-    pop, fitness, es = first_population(spec, stage, body, generator, device, f"module {index + 1}, generation 0")
+    where = f"module {index + 1}, generation 0"
+    pop, fitness, es = first_population(spec, stage, body, generator, device, where, scorer)
     state.current = ModuleProgress(index=index, size=size, es=es, evaluations=len(pop), best=es.best_fitness)
     return spec, fitness
 
@@ -97,11 +113,16 @@ def module_done(cur: ModuleProgress, plan: GrowthPlan, body: Body) -> bool:
 
 
 def next_generation(
-    cur: ModuleProgress, spec: GenomeSpec, stage: Stage, body: Body, generator: torch.Generator
+    cur: ModuleProgress,
+    spec: GenomeSpec,
+    stage: Stage,
+    body: Body,
+    generator: torch.Generator,
+    scorer: Scorer | None = None,
 ) -> torch.Tensor:
     """One (mu + lambda) generation of the module: children asked, scored and told (5.3); their fitness."""
     children = stage.es.ask(cur.es, spec, generator)
-    fitness = score(spec, children, body, f"module {cur.index + 1}, generation {cur.generations + 1}")
+    fitness = score(spec, children, body, f"module {cur.index + 1}, generation {cur.generations + 1}", scorer)
     cur.es = stage.es.tell(cur.es, children, fitness)
     cur.generations += 1
     cur.evaluations += len(children)
@@ -111,7 +132,13 @@ def next_generation(
 
 
 def restart_module(
-    cur: ModuleProgress, spec: GenomeSpec, stage: Stage, body: Body, generator: torch.Generator, device: str
+    cur: ModuleProgress,
+    spec: GenomeSpec,
+    stage: Stage,
+    body: Body,
+    generator: torch.Generator,
+    device: str,
+    scorer: Scorer | None = None,
 ) -> torch.Tensor:
     """Start the module's ES afresh (``growth.restarts``), holding the best elite so far aside.
 
@@ -122,7 +149,7 @@ def restart_module(
     cur.generations += 1
     cur.attempt_start = cur.generations
     where = f"module {cur.index + 1}, attempt {cur.attempt + 1}, generation 0"
-    pop, fitness, cur.es = first_population(spec, stage, body, generator, device, where)
+    pop, fitness, cur.es = first_population(spec, stage, body, generator, device, where, scorer)
     cur.evaluations += len(pop)
     cur.stale, cur.best = 0, cur.es.best_fitness
     return fitness

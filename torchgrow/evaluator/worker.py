@@ -1,0 +1,55 @@
+"""One Ray actor of ``evaluator=ray``: its own copy of the body, scoring the slices it is sent (5.3, 5.4).
+
+The actor rebuilds each body it is asked for from the body's registry name and
+``Body.settings()`` (``make_body``), once, with ``threads`` MuJoCo threads of
+its own, and simulates a slice of decoded candidates on it exactly as the local
+evaluator does (``torchgrow.engine.simulate``): every candidate is independent,
+so a slice's fitness is bit for bit the fitness of those rows in one batch.
+Plain Python: ``torchgrow.evaluator.pool`` makes it a Ray actor.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from typing import Any
+
+import torch
+
+from torchgrow.bodies import Body, make_body
+from torchgrow.engine import FitnessError, simulate
+from torchgrow.genome import Candidates
+from torchgrow.neurons import get_neuron
+
+
+class SliceWorker:
+    """Scores slices of a population on its own bodies (one per registry name and settings)."""
+
+    def __init__(self, threads: int) -> None:
+        torch.set_num_threads(1)
+        self.threads = threads
+        self.bodies: dict[str, Body] = {}
+
+    def pid(self) -> int:
+        """The actor's process id (a test kills it)."""
+        return os.getpid()
+
+    def body(self, name: str, settings: dict[str, Any]) -> Body:
+        """The body ``make_body(name, **settings)``, built on first use, with this actor's MuJoCo threads."""
+        key = json.dumps([name, settings], sort_keys=True)
+        if key not in self.bodies:
+            own = {**settings, "threads": self.threads} if "threads" in settings else settings
+            self.bodies[key] = make_body(name, **own)
+        return self.bodies[key]
+
+    def score(
+        self, name: str, settings: dict[str, Any], neuron: str, cand: Candidates, steps: int | None = None
+    ) -> tuple[torch.Tensor | None, str]:
+        """The slice's fitness and ``""``, or None and the message of a non-finite fitness.
+
+        ``steps``: a shorter episode than the body's (``RayPool.warm``); None: the body's own.
+        """
+        try:
+            return simulate(cand, get_neuron(neuron), self.body(name, settings), steps=steps).fitness, ""
+        except FitnessError as err:
+            return None, str(err)
