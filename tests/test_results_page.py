@@ -276,32 +276,9 @@ def test_the_script_is_a_thin_wrapper_that_shows_its_usage(capsys, monkeypatch):
 def test_replace_section_rewrites_one_experiment_and_leaves_the_rest():
     from torchgrow.report.page import replace_section
 
-    page = "\n".join(
-        [
-            "## Reproductions",
-            "",
-            "### `a` (thesis 1)",
-            "old a",
-            "",
-            "### `ab` (thesis 2)",
-            "old ab",
-            "## Baselines",
-            "### `a`",
-            "table a",
-        ]
-    )
-    out = replace_section(page, "a", ["### `a` (thesis 1)", "new a", ""])
-    assert out.split("\n") == [
-        "## Reproductions",
-        "",
-        "### `a` (thesis 1)",
-        "new a",
-        "",
-        "### `ab` (thesis 2)",
-        "old ab",
-        "## Baselines",
-        "### `a`",
-        "table a",
-    ]
+    rows = ["## Reproductions", "", "### `a` (thesis 1)", "old a", "", "### `ab` (thesis 2)", "old ab"]
+    rows += ["## Baselines", "### `a`", "table a"]  # a baseline table of the same name is not its section
+    out = replace_section("\n".join(rows), "a", ["### `a` (thesis 1)", "new a", ""])
+    assert out.split("\n") == [*rows[:3], "new a", *rows[4:]]
     with pytest.raises(ValueError, match="no section for 'c'"):
-        replace_section(page, "c", [])
+        replace_section("\n".join(rows), "c", [])
