@@ -19,6 +19,8 @@ def gait_rows(run_dir: Path) -> list[tuple[str, dict[str, float]]]:
     if not path.exists():
         return []
     from torchgrow.bodies import BODIES, make_body
+    from torchgrow.bodies.dual import DualGaitBody
+    from torchgrow.bodies.integration import IntegrationBody
     from torchgrow.engine import simulate_network
     from torchgrow.io import network_from_dict
 
@@ -27,7 +29,7 @@ def gait_rows(run_dir: Path) -> list[tuple[str, dict[str, float]]]:
     if info.get("name") not in BODIES:
         return []
     body = make_body(info["name"], **info.get("settings", {}))
-    if not hasattr(body, "gait_fitness"):
+    if not isinstance(body, (DualGaitBody, IntegrationBody)):  # the bodies that score each gait apart
         return []
     rows = []
     for m in range(1, len(data["modules"]) + 1):

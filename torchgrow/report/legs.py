@@ -33,7 +33,7 @@ def stage_legs(name: str, run: dict, img_dir: Path, doc_dir: Path) -> list[str]:
     lines, count = [], 0
     for k, (stage, record) in enumerate(zip(settings.stages[:-1], records[:-1], strict=False)):
         carried = not (stage.isolated or stage.source or stage.copies > 1 or stage.placement.outputs_from_new)
-        if not carried or not hasattr(stage.body, "legs"):
+        if not carried:
             break
         count += len(record["module_sizes"])
         if len(network.outputs) < stage.body.n_actuators or count > len(network.growth_modules):
