@@ -63,6 +63,10 @@ def elite_from_dict(data: dict[str, Any], device: str) -> ESState:
     return ESState(population, data["fitness"].to(device), data["es_generation"])
 
 
+_PROGRESS_COUNTERS = ("index", "size", "generations", "evaluations", "stale", "best", "wall_s")
+"""The plain counters of ``ModuleProgress``, in its checkpoint form's key order."""
+
+
 @dataclass
 class ModuleProgress:
     """The module being evolved: its plan position, ES state and counters."""
@@ -87,9 +91,8 @@ class ModuleProgress:
 
     def to_dict(self) -> dict[str, Any]:
         """The counters, the current attempt's elite (flat) and the held elite of an earlier attempt."""
-        counters = ("index", "size", "generations", "evaluations", "stale", "best", "wall_s")
         return {
-            **{k: getattr(self, k) for k in counters},
+            **{k: getattr(self, k) for k in _PROGRESS_COUNTERS},
             **elite_to_dict(self.es),
             "attempt": self.attempt,
             "attempt_start": self.attempt_start,
@@ -100,13 +103,12 @@ class ModuleProgress:
     def from_dict(cls, data: dict[str, Any], device: str) -> ModuleProgress:
         """The module progress ``to_dict`` wrote (checkpoints before restarts lack the attempt fields)."""
         held = data.get("held")
-        counters = ("index", "size", "generations", "evaluations", "stale", "best", "wall_s")
         return cls(
             es=elite_from_dict(data, device),
             attempt=data.get("attempt", 0),
             attempt_start=data.get("attempt_start", 0),
             held=None if held is None else elite_from_dict(held, device),
-            **{k: data[k] for k in counters},
+            **{k: data[k] for k in _PROGRESS_COUNTERS},
         )
 
 
