@@ -42,6 +42,7 @@ class LeggedSchema:
     max_fitness: Optional[float] = None  # noqa: UP045
     lift_pulse: int = 1
     knee_reset: Optional[int] = None  # noqa: UP045 -- null: off (the thesis' rule of 5.4)
+    forced_reset: bool = False
     swing: str = "off"
     sensors: List[str] = field(default_factory=list)  # noqa: UP006 -- [hip]: closed loop on the hip positions
 

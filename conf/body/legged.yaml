@@ -20,4 +20,5 @@ steps: 500
 lift_pulse: 1
 max_fitness: null  # null: exact, by dynamic programming (two equal groups)
 knee_reset: null
+forced_reset: false
 swing: "off"

@@ -118,6 +118,7 @@ class LeggedBody(Body):
         max_fitness: float | None = None,
         lift_pulse: int = 1,
         knee_reset: int | None = None,
+        forced_reset: bool = False,
         swing: str = "off",
         sensors: list[str] | tuple[str, ...] = (),
     ) -> None:
@@ -127,8 +128,8 @@ class LeggedBody(Body):
         model = actuator_model(actuator, range, dof, steps, lift_pulse)
         self.lift_pulse = int(lift_pulse)
         self.actuator = model
-        stride_rule(self.actuator.contact[0], dof, knee_reset, swing)
-        self.knee_reset, self.swing = knee_reset, swing
+        stride_rule(self.actuator.contact[0], dof, knee_reset, swing, forced_reset)
+        self.knee_reset, self.swing, self.forced_reset = knee_reset, swing, bool(forced_reset)
         self.sensors = sensor_names(sensors)
         self.actuator_name, self.range, self.dof, self.steps = actuator, range, dof, steps
         self.n_actuators = len(self.legs) * dof
@@ -157,11 +158,15 @@ class LeggedBody(Body):
         top = self.actuator.positions
         dtype = torch.float32
         hips = fire[..., :n]
-        move = hips.to(dtype).mul_(2).sub_(1)
-        pos = torch.zeros(steps + 1, batch, n, dtype=dtype, device=fire.device)
-        ps, ms = pos.unbind(0), move.unbind(0)
-        for k in range(steps):
-            torch.add(ps[k], ms[k], out=ps[k + 1]).clamp_(0, top)
+        rule = self.rule
+        if rule is not None and rule.drive_from is not None:  # the modified actuator of Fig. 6-1 (6.2)
+            hips, pos = rule.drive_all(hips, top, dtype)
+        else:
+            move = hips.to(dtype).mul_(2).sub_(1)
+            pos = torch.zeros(steps + 1, batch, n, dtype=dtype, device=fire.device)
+            ps, ms = pos.unbind(0), move.unbind(0)
+            for k in range(steps):
+                torch.add(ps[k], ms[k], out=ps[k + 1]).clamp_(0, top)
         before = pos[:-1].permute(2, 0, 1)  # (legs, T, P): per-leg slices for the scoring below
         legs = hips.permute(2, 0, 1)
         lifts = fire[..., n : 2 * n].permute(2, 0, 1) if self.dof == 2 else None
@@ -231,7 +236,14 @@ class LeggedBody(Body):
     @property
     def rule(self) -> StrideRule | None:
         """The stride rule of ``knee_reset`` and ``swing`` (6.2, 5.4), or None for the thesis' rule of 5.4."""
-        return stride_rule(self.actuator.contact[0], self.dof, self.knee_reset, self.swing)
+        return stride_rule(self.actuator.contact[0], self.dof, self.knee_reset, self.swing, self.forced_reset)
+
+    def _stride_settings(self) -> dict[str, Any]:
+        """The stride rule's settings as a file records them (``forced_reset`` only where on)."""
+        out: dict[str, Any] = {"knee_reset": self.knee_reset, "swing": self.swing}
+        if self.forced_reset:
+            out["forced_reset"] = True
+        return out
 
     def leg_range(self) -> tuple[int, int]:
         """The actuator's ground-contact band (5.4)."""
@@ -257,7 +269,7 @@ class LeggedBody(Body):
             "contact": [lo, hi],
         }
         if self.rule is not None:  # only where set: the thesis-rule bodies' files stay as they were
-            out.update(knee_reset=self.knee_reset, swing=self.swing)
+            out.update(self._stride_settings())
         if self.sensors:
             out["sensors"] = list(self.sensors)
         if self._max is not None:
@@ -276,7 +288,7 @@ class LeggedBody(Body):
             "lift_pulse": self.lift_pulse,
         }
         if self.rule is not None:
-            out.update(knee_reset=self.knee_reset, swing=self.swing)
+            out.update(self._stride_settings())
         if self.sensors:
             out["sensors"] = list(self.sensors)
         if self._max is not None:

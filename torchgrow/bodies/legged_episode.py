@@ -31,6 +31,8 @@ class LeggedEpisode(Episode):
         self.body = body
         self.top = body.actuator.positions
         self.hips = torch.zeros(batch, len(body.legs), device=device, dtype=dtype)
+        self.rule = body.rule
+        self.armed = torch.ones(batch, len(body.legs), dtype=torch.bool, device=device)
         self.commands: list[torch.Tensor] = []
         self.sensors = self._sense()
 
@@ -41,7 +43,10 @@ class LeggedEpisode(Episode):
         """Move each hip one position back (fired) or forward, clipped (5.4); return the hip positions."""
         self.commands.append(fire)
         back = fire[:, : self.hips.shape[1]]
-        self.hips = (self.hips + torch.where(back, 1.0, -1.0).to(self.hips.dtype)).clamp_(0, self.top)
+        if self.rule is not None and self.rule.drive_from is not None:  # the modified actuator of Fig. 6-1
+            _, self.hips, self.armed = self.rule.drive(self.hips, self.armed, back, self.top)
+        else:
+            self.hips = (self.hips + torch.where(back, 1.0, -1.0).to(self.hips.dtype)).clamp_(0, self.top)
         return self._sense()
 
     def finish(self) -> Rollout:

@@ -54,6 +54,32 @@ class StrideRule:
 
     reset: int
     keep_down: bool
+    drive_from: int | None = None
+
+    def drive(self, pos: torch.Tensor, armed: torch.Tensor, back: torch.Tensor, top: int) -> tuple[torch.Tensor, ...]:
+        """One step of the modified actuator of Fig. 6-1: ``(back, position, armed)`` after the commands ``back``.
+
+        With ``drive_from`` set (``forced_reset``), a disarmed leg whose hip is at
+        or in front of that point (the forward contact point) and behind the reset
+        point moves forward whatever its command: "the leg joint is forced to move
+        up to the knee lock reset point from the forward ground contact point"
+        (6.2).  ``back`` returned is the move the hip really made; ``armed`` the
+        state before the next step.
+        """
+        if self.drive_from is not None:
+            back = back & (armed | (pos > self.drive_from) | (pos <= self.reset))
+        after = (pos + torch.where(back, 1.0, -1.0).to(pos.dtype)).clamp_(0, top)
+        return back, after, (after <= self.reset) | (armed & back)
+
+    def drive_all(self, back: torch.Tensor, top: int, dtype: torch.dtype) -> tuple[torch.Tensor, torch.Tensor]:
+        """The hips driven through the commands ``back`` (T, P, legs): ``(moves made, positions (T + 1, P, legs))``."""
+        steps = back.shape[0]
+        pos = torch.zeros(steps + 1, *back.shape[1:], dtype=dtype, device=back.device)
+        armed = torch.ones(back.shape[1:], dtype=torch.bool, device=back.device)
+        moves = torch.empty_like(back)
+        for k in range(steps):
+            moves[k], pos[k + 1], armed = self.drive(pos[k], armed, back[k], top)
+        return moves, pos
 
     def armed(self, before: torch.Tensor, after: torch.Tensor, keep: torch.Tensor) -> torch.Tensor:
         """Whether each leg is armed before each step, (T, ...) bool, from its positions and keep flags.
@@ -134,8 +160,10 @@ def _move(
     scores it, divided by the legs per group.
     """
     positions, lo, hi = actuator
-    back = [b for b, _ in choice]
-    new = [np.clip(g + (1 if b else -1), 0, positions) for g, b in zip(pos, back, strict=True)]
+    back = [np.full(g.shape, b) for g, (b, _) in zip(pos, choice, strict=True)]
+    if rule is not None and rule.drive_from is not None:  # Fig. 6-1: a disarmed leg is driven on to the reset
+        back = [b & (a | (g > rule.drive_from) | (g <= rule.reset)) for b, a, g in zip(back, armed, pos, strict=True)]
+    new = [np.clip(g + np.where(b, 1, -1), 0, positions) for g, b in zip(pos, back, strict=True)]
     score = _stroke_credit(pos, armed, back, sizes, actuator)
     for k, (g, (b, down)) in enumerate(zip(pos, choice, strict=True)):
         if not b and down:  # the swing rule's foot put down early: each leg of the group drags
@@ -144,8 +172,8 @@ def _move(
         new_armed = list(armed)
     else:
         new_armed = [
-            (m <= rule.reset) | (a & (b or (rule.keep_down and down)))
-            for m, a, (b, down) in zip(new, armed, choice, strict=True)
+            (m <= rule.reset) | (a & (b | (rule.keep_down and down)))
+            for m, a, b, (_, down) in zip(new, armed, back, choice, strict=True)
         ]
     arms = 2 if rule is not None else 1
     index = tuple(new) + tuple(a.astype(int) if arms > 1 else np.zeros_like(a, int) for a in new_armed)
@@ -154,19 +182,17 @@ def _move(
 
 
 def _stroke_credit(
-    pos: Grid, armed: Grid, back: list[bool], sizes: tuple[int, ...], actuator: tuple[int, int, int]
+    pos: Grid, armed: Grid, back: Grid, sizes: tuple[int, ...], actuator: tuple[int, int, int]
 ) -> np.ndarray:
     """The strokes' credit of a move: each group's strokes times the share of its phase relations held (5.4)."""
     positions, lo, hi = actuator
     n = sum(sizes)
     relations = max(n - 1, 1)
-    push = [(g < positions) if b else np.zeros_like(g, bool) for g, b in zip(pos, back, strict=True)]
-    swing = [np.zeros_like(g, bool) if b else (g > 0) for g, b in zip(pos, back, strict=True)]
+    push = [b & (g < positions) for g, b in zip(pos, back, strict=True)]
+    swing = [~b & (g > 0) for g, b in zip(pos, back, strict=True)]
     score = np.zeros(pos[0].shape)
     for k, (g, b) in enumerate(zip(pos, back, strict=True)):
-        if not b:
-            continue
-        stroke = (g >= lo) & (g + 1 <= hi) & armed[k]
+        stroke = b & (g >= lo) & (g + 1 <= hi) & armed[k]
         holds = (sizes[k] - 1) * push[k] + sum(sizes[j] * swing[j] for j in range(len(sizes)) if j != k)
         if n == 1:
             holds = np.ones_like(g)
@@ -186,7 +212,7 @@ def _best_after(start: np.ndarray, moves: list[tuple[np.ndarray, np.ndarray]], s
     return float(cur.max())
 
 
-def stride_rule(lo: int, dof: int, knee_reset: int | None, swing: str) -> StrideRule | None:
+def stride_rule(lo: int, dof: int, knee_reset: int | None, swing: str, forced: bool = False) -> StrideRule | None:
     """The stride rule a body's ``knee_reset`` and ``swing`` settings ask for, checked; ``lo`` the contact point."""
     if swing not in ("off", "full"):
         raise ValueError(
@@ -198,14 +224,20 @@ def stride_rule(lo: int, dof: int, knee_reset: int | None, swing: str) -> Stride
             f"(the thesis' 5 of the 50-position actuator), or null for off"
         )
     if swing == "full":
+        if forced:
+            raise ValueError(
+                "forced_reset=true is the passive knee's actuator (dof 1, Fig. 6-1); set it false with swing='full'"
+            )
         if dof != 2:
             raise ValueError(f"swing='full' needs dof=2 (a lift joint to swing the foot on), got dof={dof}")
         return StrideRule(reset=lo if knee_reset is None else knee_reset, keep_down=True)
     if knee_reset is None:
+        if forced:
+            raise ValueError("forced_reset=true needs knee_reset: the point the actuator drives a leg forward to")
         return None
     if dof != 1:
         raise ValueError(
             f"knee_reset={knee_reset} is the passive knee's rule (dof 1); with dof={dof} set swing='full' "
             "(knee_reset then moves the point the lifted foot must reach)"
         )
-    return StrideRule(reset=knee_reset, keep_down=False)
+    return StrideRule(reset=knee_reset, keep_down=False, drive_from=lo if forced else None)
