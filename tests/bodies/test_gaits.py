@@ -209,6 +209,44 @@ def test_swing_rule_a_foot_put_down_early_drags_and_its_strokes_wait_for_the_con
     assert float(body.rollout(fire).fitness[0]) == 3 - 1 + 1
 
 
+def test_forced_reset_drives_a_swinging_leg_from_the_contact_point_on_to_the_reset_point():
+    body = _tiny(make_body("biped", legs=["leg"], gait="hop", knee_reset=1, forced_reset=True), 6, (2, 5), 0)
+    # 0 -> 5: strokes at 2, 3, 4; forward to 2 (disarmed, at the contact point); the next 'b' is overridden:
+    # the actuator drives the hip on to 1 (re-armed); then back 1 -> 3: a stroke at 2
+    seq = "bbbbb" + "fff" + "bbb"
+    body.steps = len(seq)
+    out = body.rollout(_fire(seq))
+    assert float(out.fitness[0]) == 4.0
+    assert out.positions[:, 0, 0].tolist() == [1, 2, 3, 4, 5, 4, 3, 2, 1, 2, 3]
+    free = _tiny(make_body("biped", legs=["leg"], gait="hop", knee_reset=1), 6, (2, 5), len(seq))
+    out = free.rollout(_fire(seq))  # not forced: the hip obeys and goes back from 2, disarmed: no stroke counts
+    assert float(out.fitness[0]) == 3.0 and out.positions[-1, 0, 0] == 5
+
+
+def test_forced_reset_leaves_a_leg_behind_the_contact_point_and_an_armed_leg_alone():
+    body = _tiny(make_body("biped", legs=["leg"], gait="hop", knee_reset=1, forced_reset=True), 6, (2, 5), 0)
+    seq = "bbbbb" + "f" + "bb" + "bbb"  # disarmed at 4, behind the contact point 2: back to 5 as commanded
+    body.steps = len(seq)
+    out = body.rollout(_fire(seq))
+    assert out.positions[:, 0, 0].tolist() == [1, 2, 3, 4, 5, 4, 5, 6, 6, 6, 6]
+    assert float(out.fitness[0]) == 3.0  # the strokes of the first run only
+
+
+@pytest.mark.parametrize(("gait", "reset"), [("walk", 0), ("walk", 1), ("jump", 1)])
+def test_forced_reset_maximum_matches_brute_force(gait, reset):
+    body = _tiny(make_body("biped", gait=gait, knee_reset=reset, forced_reset=True), 6, (2, 5), 9)
+    best = float(body.rollout(_all_sequences(2, 9)).fitness.max())
+    assert best == pytest.approx(body.max_fitness) and best > 0
+
+
+def test_forced_reset_is_recorded_only_where_on():
+    body = make_body("biped", actuator=50, knee_reset=5, forced_reset=True)
+    assert body.settings()["forced_reset"] is True and body.describe()["forced_reset"] is True
+    assert make_body("biped", **body.settings()).rule.drive_from == 10  # the forward contact point
+    assert "forced_reset" not in make_body("biped", actuator=50, knee_reset=5).settings()
+    assert body.max_fitness == 417  # the best walk already swings to the reset point: forcing costs it nothing
+
+
 def test_thesis_50_position_biped_with_reset_5():
     body = make_body("biped", actuator=50, knee_reset=5)
     assert body.max_fitness == 417  # the thesis: "a maximum distance of 430" (6.2); docs/results.md says why
@@ -230,6 +268,8 @@ def test_thesis_rule_bodies_keep_their_maxima_and_files():
         ({"swing": "half"}, r"swing='half': expected 'off' or 'full'"),
         ({"swing": "full"}, r"swing='full' needs dof=2"),
         ({"dof": 2, "range": 2, "knee_reset": 18}, r"knee_reset=18 is the passive knee's rule \(dof 1\)"),
+        ({"forced_reset": True}, r"forced_reset=true needs knee_reset"),
+        ({"dof": 2, "swing": "full", "forced_reset": True}, r"forced_reset=true is the passive knee's actuator"),
     ],
 )
 def test_bad_stride_settings_name_the_value(kw, match):

@@ -14,8 +14,9 @@ from torchgrow.placement import Placement
 CPU = torch.device("cpu")
 
 
-def test_an_episode_moves_the_hips_as_the_rollout_and_senses_them_on_minus_one_to_one():
-    body = make_body("biped", actuator=50, knee_reset=5, sensors=["hip"])
+@pytest.mark.parametrize("forced", [False, True])
+def test_an_episode_moves_the_hips_as_the_rollout_and_senses_them_on_minus_one_to_one(forced):
+    body = make_body("biped", actuator=50, knee_reset=5, forced_reset=forced, sensors=["hip"])
     assert body.stepwise and body.n_sensors == 2
     episode = body.start(3, device=torch.device("cpu"), dtype=torch.float32)
     assert torch.equal(episode.sensors, torch.full((3, 2), -1.0))  # every hip at 0, fully forward

@@ -83,6 +83,44 @@ def test_an_existing_comparison_is_never_overwritten(quick, capsys):
     assert {name: (quick / name).read_bytes() for name in OUTPUTS} == before
 
 
+def test_extend_takes_an_earlier_comparisons_runs_and_runs_only_the_rest(quick, tmp_path):
+    """``extend=DIR``: the runs the quick comparison recorded come back as they were; only new seeds run."""
+    out = tmp_path / "extended"
+    stream = io.StringIO()
+    assert (
+        run(
+            ["task=biped_walk", "--quick", "methods=grow,fixed_es", "seeds=0-2", f"extend={quick}", f"out={out}"],
+            stream=stream,
+        )
+        == 0
+    )
+    log = stream.getvalue()
+    assert log.count("(from extend=)") == 4 and "grow seed 2" in log and "fixed_es seed 2" in log
+    rows = {(r["method"], r["seed"]): r for r in csv.DictReader(io.StringIO((out / "compare.csv").read_text()))}
+    earlier = {(r["method"], r["seed"]): r for r in csv.DictReader(io.StringIO((quick / "compare.csv").read_text()))}
+    assert sorted(rows) == sorted((m, str(s)) for m in ("grow", "fixed_es") for s in range(3))
+    assert all(rows[k] == earlier[k] for k in rows if k[1] != "2")  # wall_s too: not run again
+    curves = (out / "compare_curves.csv").read_text().splitlines()
+    old = (quick / "compare_curves.csv").read_text().splitlines()
+    assert [line for line in old if line.startswith(("grow,0,", "grow,1,"))] == [
+        line for line in curves if line.startswith(("grow,0,", "grow,1,"))
+    ]
+    assert f"extend={quick}" in (out / "compare.md").read_text()
+
+
+def test_extend_needs_a_finished_comparison(tmp_path, capsys):
+    (tmp_path / "half").mkdir()
+    (tmp_path / "half" / "compare.csv").write_text("task,method\nbiped_walk,grow\n")
+    (tmp_path / "half" / "compare_curves.csv").write_text("method,seed,evaluations,best_fitness\n")
+    assert run(["task=biped_walk", "--quick", f"extend={tmp_path / 'none'}", f"out={tmp_path / 'a'}"]) == 2
+    none = tmp_path / "none"
+    assert f"extend={none}: {none / 'compare.csv'} not found (expected a finished" in capsys.readouterr().err
+    assert run(["task=biped_walk", "--quick", f"extend={tmp_path / 'half'}", f"out={tmp_path / 'b'}"]) == 2
+    err = capsys.readouterr().err
+    assert "compare.csv line 2: expected the columns task, method, seed" in err and err.count("\n") == 1
+    assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists()
+
+
 @pytest.mark.parametrize(
     ("words", "message"),
     [

@@ -87,6 +87,42 @@ def curves_csv(results: Sequence[BaselineResult]) -> str:
     return buf.getvalue()
 
 
+def read_results(runs_text: str, curves_text: str) -> list[BaselineResult]:
+    """The runs a comparison's ``compare.csv`` and ``compare_curves.csv`` record, as ``runs_csv`` wrote them.
+
+    Numbers come back as the files hold them (fitness to four decimals); a row
+    that does not parse raises ``ValueError`` naming it.
+    """
+    curves: dict[tuple[str, int], list[tuple[int, float]]] = {}
+    for row in csv.DictReader(io.StringIO(curves_text)):
+        curves.setdefault((row["method"], int(row["seed"])), []).append(
+            (int(row["evaluations"]), float(row["best_fitness"]))
+        )
+    results = []
+    for n, row in enumerate(csv.DictReader(io.StringIO(runs_text)), start=2):
+        try:
+            results.append(
+                BaselineResult(
+                    method=row["method"],
+                    task=row["task"],
+                    seed=int(row["seed"]),
+                    budget=int(row["budget"]),
+                    max_fitness=None if row["max_fitness"] == NOT_APPLICABLE else float(row["max_fitness"]),
+                    curve=curves.get((row["method"], int(row["seed"])), []),
+                    evaluations=int(row["evaluations"]),
+                    generations=int(row["generations"]),
+                    best_fitness=float(row["best_fitness"]),
+                    neurons=int(row["neurons"]),
+                    connections=None if row["connections"] == "" else int(row["connections"]),
+                    wall_s=float(row["wall_s"]),
+                    extra=json.loads(row["extra"]),
+                )
+            )
+        except (KeyError, TypeError, ValueError) as err:
+            raise ValueError(f"compare.csv line {n}: expected the columns {', '.join(RUN_COLUMNS)} ({err})") from None
+    return results
+
+
 def _num(v: float, fmt: str) -> str:
     return NOT_REACHED if math.isinf(v) else fmt.format(v)
 

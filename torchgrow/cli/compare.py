@@ -36,6 +36,12 @@ Settings are ``key=value`` words:
   physics body's MuJoCo batch runs on one thread in each worker
   (``body.threads=1``; its results are the same at any thread count).
 
+* ``extend=DIR``: a finished comparison (its ``compare.csv`` and
+  ``compare_curves.csv``) whose runs of this task, budget, methods and seeds
+  are taken as they are and not run again, so a comparison grows by methods or
+  seeds without rerunning the rest; the new directory gets every run, and its
+  ``compare.md`` names both commands' runs through this one's command line.
+
 ``--quick`` is a smoke run (seeds 0 and 1, budget 2100) unless the words say
 otherwise.  A directory that already holds a ``compare.csv`` is refused: nothing
 is ever overwritten.  Bad input prints one line and exits with status 2 before
@@ -57,13 +63,13 @@ from typing import TextIO
 from torchgrow.atomic import atomic_write_text
 from torchgrow.baselines import DEFAULT_METHODS, METHODS, TASKS, BaselineResult, Task, load_task
 from torchgrow.baselines.figure import comparison_figure
-from torchgrow.baselines.report import curves_csv, markdown, runs_csv
+from torchgrow.baselines.report import curves_csv, markdown, read_results, runs_csv
 from torchgrow.cli.schedule import BACKENDS, run_parallel
 from torchgrow.config import ConfigError
 from torchgrow.figures import save_figure
 
 OUTPUTS = ("compare.csv", "compare_curves.csv", "compare.md", "compare.png")
-KEYS = ("task", "methods", "seeds", "budget", "out", "device", "jobs", "backend")
+KEYS = ("task", "methods", "seeds", "budget", "out", "device", "jobs", "backend", "extend")
 __all__ = ["KEYS", "OUTPUTS", "Plan", "compare", "plan", "run", "worker_overrides", "write"]
 QUICK = {"seeds": "0,1", "budget": "2100"}
 DEFAULT_SEEDS = "0-4"
@@ -85,6 +91,7 @@ class Plan:
     jobs: int = 1
     overrides: tuple[str, ...] = ()
     backend: str = "loky"
+    earlier: tuple[BaselineResult, ...] = ()
 
 
 def _words(words: list[str]) -> dict[str, str]:
@@ -185,7 +192,25 @@ def plan(words: list[str], *, quick: bool = False) -> Plan:
         raise CompareError(f"backend={backend!r}: expected one of: {', '.join(BACKENDS)} (joblib's backend)")
     if backend == "ray" and importlib.util.find_spec("ray") is None:
         raise CompareError("backend=ray needs the ray package: pip install 'torchgrow[ray]'")
-    return Plan(task, methods, seeds, budget, out, jobs, tuple(overrides), backend)
+    earlier = _earlier(values.get("extend"), name, methods, seeds, budget)
+    return Plan(task, methods, seeds, budget, out, jobs, tuple(overrides), backend, earlier)
+
+
+def _earlier(
+    extend: str | None, task: str, methods: list[str], seeds: list[int], budget: int
+) -> tuple[BaselineResult, ...]:
+    """The runs of ``extend=DIR`` that this plan has (same task, budget, a method and seed of its own)."""
+    if extend is None:
+        return ()
+    files = [Path(extend) / name for name in OUTPUTS[:2]]
+    missing = [f for f in files if not f.is_file()]
+    if missing:
+        raise CompareError(f"extend={extend}: {missing[0]} not found (expected a finished comparison's directory)")
+    try:
+        runs = read_results(files[0].read_text(), files[1].read_text())
+    except ValueError as err:
+        raise CompareError(f"extend={extend}: {err}") from None
+    return tuple(r for r in runs if r.task == task and r.budget == budget and r.method in methods and r.seed in seeds)
 
 
 def _line(r: BaselineResult) -> str:
@@ -211,19 +236,25 @@ def worker_overrides(p: Plan) -> tuple[str, ...]:
 def compare(p: Plan, *, stream: TextIO | None = None) -> list[BaselineResult]:
     """Run every method on every seed of ``p`` (``p.jobs`` at a time, through joblib), one line per run (6.5)."""
     out = stream or sys.stdout
-    runs = [(method, seed) for method in p.methods for seed in p.seeds]
+    kept = {(r.method, r.seed): r for r in p.earlier}
+    for r in kept.values():
+        print(f"{_line(r)} (from extend=)", file=out, flush=True)
+    order = [(method, seed) for method in p.methods for seed in p.seeds]
+    runs = [run for run in order if run not in kept]
     if p.jobs == 1 and p.backend == "loky":
-        results = []
+        new = []
         for method, seed in runs:
-            results.append(METHODS[method](p.task, seed=seed, budget=p.budget))
-            print(_line(results[-1]), file=out, flush=True)
-        return results
+            new.append(METHODS[method](p.task, seed=seed, budget=p.budget))
+            print(_line(new[-1]), file=out, flush=True)
+    else:
 
-    def done(r: BaselineResult) -> None:
-        print(_line(r), file=out, flush=True)
+        def done(r: BaselineResult) -> None:
+            print(_line(r), file=out, flush=True)
 
-    overrides = worker_overrides(p)
-    return run_parallel(p.task.name, overrides, runs, p.budget, jobs=p.jobs, backend=p.backend, done=done)
+        overrides = worker_overrides(p)
+        new = run_parallel(p.task.name, overrides, runs, p.budget, jobs=p.jobs, backend=p.backend, done=done)
+    ran = {(r.method, r.seed): r for r in new}
+    return [kept.get(run) or ran[run] for run in order]
 
 
 def write(p: Plan, results: list[BaselineResult], *, command: str, total_s: float | None = None) -> list[Path]:
