@@ -18,7 +18,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from torchgrow.report.page import write_block, write_page, write_sections
+from torchgrow.report.page import write_baselines, write_block, write_page, write_sections
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -51,7 +51,16 @@ def main() -> None:
         action="store_true",
         help="rewrite only the sections of RUNS' experiments in place and leave the rest of the page as it is",
     )
+    ap.add_argument(
+        "--baselines",
+        action="store_true",
+        help="rewrite only the baselines section from --compare (RUNS is not read) and leave the rest as it is",
+    )
     args = ap.parse_args()
+    if args.baselines:
+        n = write_baselines(args.doc, args.compare)
+        print(f"rewrote the baselines section of {args.doc} ({n} comparisons)")
+        return
     if args.sections:
         n = write_sections(args.runs, args.doc, args.img)
         print(f"rewrote the sections of {n} experiments in {args.doc}")

@@ -282,3 +282,24 @@ def test_replace_section_rewrites_one_experiment_and_leaves_the_rest():
     assert out.split("\n") == [*rows[:3], "new a", *rows[4:]]
     with pytest.raises(ValueError, match="no section for 'c'"):
         replace_section("\n".join(rows), "c", [])
+
+
+def test_write_baselines_rewrites_only_the_baselines_section(tmp_path):
+    from torchgrow.report.page import write_baselines
+
+    compare = tmp_path / "compare" / "biped_walk_stride"
+    compare.mkdir(parents=True)
+    (compare / "compare.md").write_text("# Baselines\n\nstride walk; budget 1.\n\n| method | best |\n|---|---|\n| grow | 1 |\n")
+    doc = tmp_path / "docs" / "results.md"
+    doc.parent.mkdir()
+    head, tail = ["# Results", "", "## Reproductions", "kept"], ["## Engine speed", "kept too", ""]
+    doc.write_text("\n".join([*head, "## Baselines (generated)", "### `old`", "| old |", *tail]))
+    assert write_baselines(doc, tmp_path / "compare") == 1
+    rows = doc.read_text().split("\n")
+    assert rows[: len(head)] == head and rows[-len(tail) :] == tail
+    assert "### `biped_walk_stride`" in rows and "| grow | 1 |" in rows and "### `old`" not in rows
+    doc.write_text("# Results\n")
+    with pytest.raises(SystemExit, match="has no '## Baselines' section"):
+        write_baselines(doc, tmp_path / "compare")
+    with pytest.raises(SystemExit, match="no comparison"):
+        write_baselines(doc, tmp_path / "nothing")

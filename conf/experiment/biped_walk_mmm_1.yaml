@@ -8,6 +8,7 @@
 # module of 2 neurons (one per actuator), then modules of 1 neuron.
 # Thesis: 341 after module 1, 373 after module 3, 377 with six modules (max 430,
 # "14.25 complete strides").
+# Ours, seeds 0-4: median 400 (385-404) of 417 with the drive; 364 without it (docs/strides.md).
 defaults:
   - override /body: biped
   - override /neuron: mmm

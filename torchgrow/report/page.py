@@ -4,7 +4,8 @@
 experiment (``torchgrow.report.experiments``), the baseline comparisons and the
 engine speed, keeping the generated blocks written from other runs (physics,
 strides).  ``write_block`` rewrites one such block and leaves the rest as it is;
-``write_sections`` rewrites only the sections of the experiments it is given.
+``write_sections`` rewrites only the sections of the experiments it is given,
+``write_baselines`` only the baseline comparisons.
 """
 
 from __future__ import annotations
@@ -57,6 +58,20 @@ def write_sections(runs_dir: Path, doc: Path, img_dir: Path) -> int:
         text = replace_section(text, d.name, experiment_section(d.name, load_runs(d), img_dir, doc.parent))
     doc.write_text(text)
     return len(exps)
+
+
+def write_baselines(doc: Path, compare_dir: Path) -> int:
+    """Rewrite the page's baselines section from ``compare_dir``'s comparisons, leaving the rest; how many."""
+    lines = baselines_section(compare_dir, doc.parent)
+    if not lines:
+        raise SystemExit(f"error: no comparison (compare.md) under {compare_dir}")
+    rows = doc.read_text().split("\n")
+    start = next((k for k, row in enumerate(rows) if row.startswith("## Baselines ")), None)
+    if start is None:
+        raise SystemExit(f"error: {doc} has no '## Baselines' section; write the whole page (scripts/results.py RUNS)")
+    end = next((k for k in range(start + 1, len(rows)) if rows[k].startswith(("## ", "<!-- "))), len(rows))
+    doc.write_text("\n".join([*rows[:start], *lines, *rows[end:]]))
+    return sum(line.startswith("### ") for line in lines)
 
 
 def write_page(runs_dir: Path, doc: Path, img_dir: Path, preamble: Path, compare_dir: Path) -> int:
