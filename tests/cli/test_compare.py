@@ -83,7 +83,7 @@ def test_an_existing_comparison_is_never_overwritten(quick, capsys):
     assert {name: (quick / name).read_bytes() for name in OUTPUTS} == before
 
 
-def test_extend_takes_an_earlier_comparisons_runs_and_runs_only_the_rest(quick, tmp_path):
+def test_extend_takes_an_earlier_comparisons_runs_and_runs_only_the_rest(quick, tmp_path, capsys):
     """``extend=DIR``: the runs the quick comparison recorded come back as they were; only new seeds run."""
     out = tmp_path / "extended"
     stream = io.StringIO()
@@ -106,6 +106,13 @@ def test_extend_takes_an_earlier_comparisons_runs_and_runs_only_the_rest(quick, 
         line for line in curves if line.startswith(("grow,0,", "grow,1,"))
     ]
     assert f"extend={quick}" in (out / "compare.md").read_text()
+    cm, both = tmp_path / "cmaes", tmp_path / "both"
+    assert run(["task=biped_walk", "--quick", "methods=cmaes", "seeds=2", f"out={cm}"], stream=io.StringIO()) == 0
+    stream = io.StringIO()
+    words = ["task=biped_walk", "--quick", "methods=grow,cmaes", "seeds=2", f"extend={out},{cm}", f"out={both}"]
+    assert run(words, stream=stream) == 0 and stream.getvalue().count("(from extend=)") == 2  # nothing run again
+    assert run([*words[:3], "seeds=0", f"extend={quick},{out}", f"out={tmp_path / 'twice'}"], stream=io.StringIO()) == 2
+    assert "grow seed 0 is recorded twice" in capsys.readouterr().err
 
 
 def test_extend_needs_a_finished_comparison(tmp_path, capsys):

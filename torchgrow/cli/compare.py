@@ -36,7 +36,7 @@ Settings are ``key=value`` words:
   physics body's MuJoCo batch runs on one thread in each worker
   (``body.threads=1``; its results are the same at any thread count).
 
-* ``extend=DIR``: a finished comparison (its ``compare.csv`` and
+* ``extend=DIR[,DIR...]``: finished comparisons (each its ``compare.csv`` and
   ``compare_curves.csv``) whose runs of this task, budget, methods and seeds
   are taken as they are and not run again, so a comparison grows by methods or
   seeds without rerunning the rest; the new directory gets every run, and its
@@ -199,18 +199,25 @@ def plan(words: list[str], *, quick: bool = False) -> Plan:
 def _earlier(
     extend: str | None, task: str, methods: list[str], seeds: list[int], budget: int
 ) -> tuple[BaselineResult, ...]:
-    """The runs of ``extend=DIR`` that this plan has (same task, budget, a method and seed of its own)."""
+    """The runs of ``extend=DIR[,DIR...]`` that this plan has (same task, budget, a method and seed of its own)."""
     if extend is None:
         return ()
-    files = [Path(extend) / name for name in OUTPUTS[:2]]
-    missing = [f for f in files if not f.is_file()]
-    if missing:
-        raise CompareError(f"extend={extend}: {missing[0]} not found (expected a finished comparison's directory)")
-    try:
-        runs = read_results(files[0].read_text(), files[1].read_text())
-    except ValueError as err:
-        raise CompareError(f"extend={extend}: {err}") from None
-    return tuple(r for r in runs if r.task == task and r.budget == budget and r.method in methods and r.seed in seeds)
+    found: dict[tuple[str, int], BaselineResult] = {}
+    for folder in extend.split(","):
+        files = [Path(folder) / name for name in OUTPUTS[:2]]
+        missing = [f for f in files if not f.is_file()]
+        if missing:
+            raise CompareError(f"extend={folder}: {missing[0]} not found (expected a finished comparison's directory)")
+        try:
+            runs = read_results(files[0].read_text(), files[1].read_text())
+        except ValueError as err:
+            raise CompareError(f"extend={folder}: {err}") from None
+        for r in runs:
+            if r.task == task and r.budget == budget and r.method in methods and r.seed in seeds:
+                if (r.method, r.seed) in found:
+                    raise CompareError(f"extend={extend}: {r.method} seed {r.seed} is recorded twice")
+                found[(r.method, r.seed)] = r
+    return tuple(found.values())
 
 
 def _line(r: BaselineResult) -> str:
