@@ -232,11 +232,32 @@ def test_forced_reset_leaves_a_leg_behind_the_contact_point_and_an_armed_leg_alo
     assert float(out.fitness[0]) == 3.0  # the strokes of the first run only
 
 
-@pytest.mark.parametrize(("gait", "reset"), [("walk", 0), ("walk", 1), ("jump", 1)])
+@pytest.mark.parametrize(("gait", "reset"), [("walk", 1), ("jump", 1)])
 def test_forced_reset_maximum_matches_brute_force(gait, reset):
     body = _tiny(make_body("biped", gait=gait, knee_reset=reset, forced_reset=True), 6, (2, 5), 9)
     best = float(body.rollout(_all_sequences(2, 9)).fitness.max())
     assert best == pytest.approx(body.max_fitness) and best > 0
+
+
+def test_forced_reset_trot_maximum_matches_brute_force():
+    body = _tiny(make_body("quadruped", knee_reset=0, forced_reset=True), 4, (1, 3), 5)
+    best = float(body.rollout(_all_sequences(4, 5)).fitness.max())
+    assert best == pytest.approx(body.max_fitness) and best > 0
+
+
+def test_forced_reset_dynamic_programme_drives_a_disarmed_group_forward():
+    """The forced maxima equal the free ones (the best walks swing to the reset point anyway), so check the move."""
+    import numpy as np
+
+    from torchgrow.bodies.stride import _move
+
+    pos, armed = np.meshgrid(np.arange(7), np.array([False, True]), indexing="ij")
+    for rule, driven in [(StrideRule(1, False, drive_from=3), {2, 3}), (StrideRule(1, False), set())]:
+        target, _ = _move(((True, True),), [pos], [armed], (1,), (6, 3, 5), rule, pos.shape)
+        new_pos = np.unravel_index(target, pos.shape)[0].reshape(pos.shape)
+        for p in range(7):  # disarmed at 2 or 3 (in front of the contact point 3, behind the reset 1): forward
+            assert new_pos[p, 0] == (p - 1 if p in driven else min(p + 1, 6)), (rule, p)
+            assert new_pos[p, 1] == min(p + 1, 6)  # an armed leg obeys
 
 
 def test_forced_reset_is_recorded_only_where_on():
