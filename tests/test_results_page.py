@@ -289,7 +289,8 @@ def test_write_baselines_rewrites_only_the_baselines_section(tmp_path):
 
     compare = tmp_path / "compare" / "biped_walk_stride"
     compare.mkdir(parents=True)
-    (compare / "compare.md").write_text("# Baselines\n\nstride walk; budget 1.\n\n| method | best |\n|---|---|\n| grow | 1 |\n")
+    table = "| method | best |\n|---|---|\n| grow | 1 |\n"
+    (compare / "compare.md").write_text("# Baselines\n\nstride walk; budget 1.\n\n" + table)
     doc = tmp_path / "docs" / "results.md"
     doc.parent.mkdir()
     head, tail = ["# Results", "", "## Reproductions", "kept"], ["## Engine speed", "kept too", ""]

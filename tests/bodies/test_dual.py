@@ -46,3 +46,24 @@ def test_settings_rebuild_the_body_and_bad_gaits_are_named():
         DualGaitBody(gaits=["walk"])
     with pytest.raises(ValueError, match="unknown gait 'gallop'"):
         DualGaitBody(gaits=["walk", "gallop"])
+
+
+@pytest.mark.parametrize("dof", [1, 2])
+def test_the_report_gives_each_gait_its_own_strokes_and_strides_only_when_both_do(dof):
+    body = DualGaitBody(steps=300, dof=dof)
+    walk, jump = (LeggedBody(gait=g, steps=300, dof=dof) for g in ("walk", "jump"))
+    anti = torch.stack([_stroke(300, 0), _stroke(300, 30)], -1)  # legs in anti-phase: 30-position strokes
+    same = torch.stack([_stroke(300, 0), _stroke(300, 0)], -1)
+    if dof == 2:  # every foot down: lift joints never fire
+        anti, same = (torch.cat([c, torch.zeros_like(c)], -1) for c in (anti, same))
+    fire = torch.stack([anti, same], 1).unsqueeze(1)  # (T, P=1, K=2, actuators): walk anti, jump in phase
+    roll = body.rollout(fire)
+    got = body.report(roll.positions[:, 0], {k: v[0:1] for k, v in roll.extras.items()})
+    expect = {}
+    for name, leg_body, command in (("walk", walk, anti), ("jump", jump, same)):
+        own = leg_body.rollout(command.unsqueeze(1))
+        expect[name] = leg_body.report(own.positions[:, 0], {k: v[0:1] for k, v in own.extras.items()})
+    assert got["gaits"] == expect
+    assert expect["walk"]["word"] == "stride" and expect["walk"]["mean_stroke"] >= 5
+    assert got["word"] == ("stride" if expect["jump"]["word"] == "stride" else "shuffle")
+    assert got["strokes"] == {leg: expect["walk"]["strokes"][leg] + expect["jump"]["strokes"][leg] for leg in body.legs}

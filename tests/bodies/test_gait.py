@@ -7,7 +7,7 @@ import pytest
 import torch
 
 from torchgrow.bodies import Biped
-from torchgrow.bodies.gait import gait_metrics
+from torchgrow.bodies.gait import combined_metrics, gait_metrics
 
 BAND = (10, 40)  # the 50-position actuator's ground contact (5.4, Fig. 5-8)
 WALK = (("left",), ("right",))
@@ -142,3 +142,23 @@ def test_shapes_must_match_the_legs():
         gait_metrics(np.zeros((10, 3)), legs=("left", "right"), groups=WALK, contact=BAND)
     with pytest.raises(ValueError, match="down of shape"):
         gait_metrics(np.zeros((10, 2)), legs=("left", "right"), groups=WALK, contact=BAND, down=np.ones((9, 2), bool))
+
+
+def test_gaits_scored_apart_combine_into_one_report_that_strides_only_when_every_gait_does():
+    steps = 400
+    left = [_stride(t) for t in range(1, steps + 1)]
+    right = [0 if t <= 40 else _stride(t - 40) for t in range(1, steps + 1)]
+    walk = gait_metrics(_trace(left, right), legs=("left", "right"), groups=WALK, contact=BAND)
+    jitter = [_shuffle(t) for t in range(1, steps + 1)]  # both legs 10 <-> 11: 195 strokes of 1 each
+    jump = gait_metrics(_trace(jitter, jitter), legs=("left", "right"), groups=JUMP, contact=BAND)
+    got = combined_metrics({"walk": walk, "jump": jump})
+    # strokes: walk 5 + 5, jump 195 + 195; mean (30 * 10 + 1 * 390) / 400 = 1.725 -> 1.72 (2 decimals, half to even
+    # in binary); duty: walk 150/400 = 0.375, jump 195/400 = 0.4875 -> 0.487 a leg: their mean 0.431.
+    assert jump["strokes"] == {"left": 195, "right": 195} and jump["duty_factor"]["left"] == 0.487
+    assert got["word"] == "shuffle" and got["strokes"] == {"left": 200, "right": 200}
+    assert got["mean_stroke"] == round(1.725, 2) and got["duty_factor"] == {"left": 0.431, "right": 0.431}
+    assert got["phase_offset"] is None and got["gaits"] == {"walk": walk, "jump": jump}
+    both = combined_metrics({"walk": walk, "again": walk})
+    assert both["word"] == "stride" and both["mean_stroke"] == 30.0 and both["strokes"] == {"left": 10, "right": 10}
+    with pytest.raises(ValueError, match="no gait reports"):
+        combined_metrics({})

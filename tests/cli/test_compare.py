@@ -105,7 +105,11 @@ def test_extend_takes_an_earlier_comparisons_runs_and_runs_only_the_rest(quick, 
     assert [line for line in old if line.startswith(("grow,0,", "grow,1,"))] == [
         line for line in curves if line.startswith(("grow,0,", "grow,1,"))
     ]
-    assert f"extend={quick}" in (out / "compare.md").read_text()
+    page = (out / "compare.md").read_text()
+    assert f"extend={quick}" in page and "2 new runs in " in page
+    assert "4 of the 6 runs taken from earlier comparisons (`extend=`, each timed as it ran)." in page
+    assert "for the whole comparison" not in page
+    assert "for the whole comparison" in (quick / "compare.md").read_text()
     cm, both = tmp_path / "cmaes", tmp_path / "both"
     assert run(["task=biped_walk", "--quick", "methods=cmaes", "seeds=2", f"out={cm}"], stream=io.StringIO()) == 0
     stream = io.StringIO()

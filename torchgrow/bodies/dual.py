@@ -23,6 +23,7 @@ from typing import Any
 import torch
 
 from torchgrow.bodies.base import Body, Rollout
+from torchgrow.bodies.gait import combined_metrics
 from torchgrow.bodies.legged import LeggedBody
 
 
@@ -68,7 +69,21 @@ class DualGaitBody(Body):
         """Score each switch position by its gait's legged body and sum (7.5); positions (T, P, K, legs)."""
         rolls = [body.rollout(fire[:, :, k]) for k, body in enumerate(self.bodies)]
         fitness = torch.stack([r.fitness for r in rolls]).sum(0)
-        return Rollout(fitness, torch.stack([r.positions for r in rolls], 2))
+        keys = set.intersection(*(set(r.extras) for r in rolls))
+        extras = {key: torch.stack([r.extras[key] for r in rolls], 2) for key in keys}  # (P, T, K, legs)
+        return Rollout(fitness, torch.stack([r.positions for r in rolls], 2), extras)
+
+    def report(self, positions: torch.Tensor, extras: dict[str, torch.Tensor]) -> dict[str, Any]:
+        """Each gait's strokes under its switch position, and the gaits together (7.5; ``combined_metrics``).
+
+        ``positions`` (T, K, legs): one candidate's hips in each of the K evaluations.
+        """
+        return combined_metrics(
+            {
+                gait: body.report(positions[:, k], {key: v[:, :, k] for key, v in extras.items()})
+                for k, (gait, body) in enumerate(zip(self.gaits, self.bodies, strict=True))
+            }
+        )
 
     def gait_fitness(self, fire: torch.Tensor) -> dict[str, torch.Tensor]:
         """Each gait's own fitness (P,) under its switch position (the per-gait table of 8.3)."""

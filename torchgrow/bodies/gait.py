@@ -140,3 +140,34 @@ def gait_metrics(
         "phase_offset": offset,
         "groups": [list(group) for group in groups],
     }
+
+
+def combined_metrics(reports: dict[str, dict[str, Any]]) -> dict[str, Any]:
+    """One report for several gaits of the same legs, each scored in its own evaluation (7.5's walk and jump).
+
+    ``reports`` maps each gait's name to its ``gait_metrics``.  ``strokes`` sums
+    each leg's strokes over the gaits; ``mean_stroke`` is the mean length over
+    every gait's strokes (each gait's mean weighted by its number of strokes,
+    2 decimals); ``duty_factor`` is each leg's share of all the gaits' steps in
+    stance (the mean over gaits of equal length); ``phase_offset`` is None (each
+    gait's own is under ``gaits``); ``word`` is ``"stride"`` only when every gait
+    strides: a network that walks in strides and jumps in a shuffle has not
+    learned to stride.
+    """
+    if not reports:
+        raise ValueError("no gait reports to combine: expected one per gait")
+    first = next(iter(reports.values()))
+    legs = list(first["strokes"])
+    counts = {name: sum(r["strokes"].values()) for name, r in reports.items()}
+    total = sum(counts.values())
+    mean = sum(r["mean_stroke"] * counts[name] for name, r in reports.items()) / total if total else 0.0
+    return {
+        "word": "stride" if all(r["word"] == "stride" for r in reports.values()) else "shuffle",
+        "mean_stroke": round(mean, 2),
+        "strokes": {leg: sum(r["strokes"][leg] for r in reports.values()) for leg in legs},
+        "duty_factor": {
+            leg: round(float(np.mean([r["duty_factor"][leg] for r in reports.values()])), 3) for leg in legs
+        },
+        "phase_offset": None,
+        "gaits": dict(reports),
+    }

@@ -284,6 +284,7 @@ def write(p: Plan, results: list[BaselineResult], *, command: str, total_s: floa
             jobs=p.jobs,
             cores=os.cpu_count(),
             unit=p.task.fitness_unit,
+            reused=len({(r.method, r.seed) for r in p.earlier} & {(r.method, r.seed) for r in results}),
         ),
     )
     title = f"{p.task.name}: best fitness against evaluations, median and range over seeds {p.seeds}"
