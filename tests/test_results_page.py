@@ -304,3 +304,17 @@ def test_write_baselines_rewrites_only_the_baselines_section(tmp_path):
         write_baselines(doc, tmp_path / "compare")
     with pytest.raises(SystemExit, match="no comparison"):
         write_baselines(doc, tmp_path / "nothing")
+
+
+def test_a_comparison_chosen_through_a_link_shows_its_figure_where_it_lies(tmp_path):
+    from torchgrow.report.baselines import baselines_section
+
+    real = tmp_path / "docs" / "compare" / "quadruped_trot_stride"
+    real.mkdir(parents=True)
+    (real / "compare.md").write_text("# Baselines\n\ntrot; budget 1.\n\n| method | best |\n|---|---|\n| grow | 1 |\n")
+    (real / "compare.png").write_bytes(b"png")
+    chosen = tmp_path / "chosen"
+    chosen.mkdir()
+    (chosen / "quadruped_trot_stride").symlink_to(real)
+    lines = baselines_section(chosen, tmp_path / "docs")
+    assert "![quadruped_trot_stride comparison](compare/quadruped_trot_stride/compare.png)" in lines

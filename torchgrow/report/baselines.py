@@ -36,6 +36,6 @@ def baselines_section(compare_dir: Path, doc_dir: Path) -> list[str]:
         lines += [line for line in md if line.startswith("|")]
         lines.append("")
         if (d / "compare.png").exists():
-            rel = Path(os.path.relpath(d / "compare.png", doc_dir)).as_posix()
+            rel = Path(os.path.relpath((d / "compare.png").resolve(), doc_dir.resolve())).as_posix()
             lines += [f"![{d.name} comparison]({rel})", ""]
     return lines
