@@ -284,7 +284,7 @@ def write(p: Plan, results: list[BaselineResult], *, command: str, total_s: floa
             jobs=p.jobs,
             cores=os.cpu_count(),
             unit=p.task.fitness_unit,
-            reused=len({(r.method, r.seed) for r in p.earlier} & {(r.method, r.seed) for r in results}),
+            reused=len(p.earlier),  # every run the plan took from extend= is one of the results
         ),
     )
     title = f"{p.task.name}: best fitness against evaluations, median and range over seeds {p.seeds}"

@@ -37,17 +37,26 @@ def write_block(runs_dir: Path, doc: Path, img_dir: Path, block: str) -> int:
     return len(exps)
 
 
+def _replace_heading(text: str, heading: str, stops: tuple[str, ...], lines: list[str]) -> str | None:
+    """``text`` with the part from the first row starting ``heading`` up to the next row starting one of ``stops``
+    replaced by ``lines``; None if no row starts with ``heading``."""
+    rows = text.split("\n")
+    start = next((k for k, row in enumerate(rows) if row.startswith(heading)), None)
+    if start is None:
+        return None
+    end = next((k for k in range(start + 1, len(rows)) if rows[k].startswith(stops)), len(rows))
+    return "\n".join([*rows[:start], *lines, *rows[end:]])
+
+
 def replace_section(text: str, name: str, lines: list[str]) -> str:
     """``text`` with experiment ``name``'s section (its ``### `name` `` heading up to the next heading) replaced.
 
     Raises ``ValueError`` if the page has no such section (a new experiment needs the whole page written).
     """
-    rows = text.split("\n")
-    start = next((k for k, row in enumerate(rows) if row.startswith(f"### `{name}` ")), None)
-    if start is None:
+    new = _replace_heading(text, f"### `{name}` ", ("### ", "## ", "<!-- "), lines)
+    if new is None:
         raise ValueError(f"the page has no section for {name!r}; write the whole page (scripts/results.py RUNS)")
-    end = next((k for k in range(start + 1, len(rows)) if rows[k].startswith(("### ", "## ", "<!-- "))), len(rows))
-    return "\n".join([*rows[:start], *lines, *rows[end:]])
+    return new
 
 
 def write_sections(runs_dir: Path, doc: Path, img_dir: Path) -> int:
@@ -65,12 +74,10 @@ def write_baselines(doc: Path, compare_dir: Path) -> int:
     lines = baselines_section(compare_dir, doc.parent)
     if not lines:
         raise SystemExit(f"error: no comparison (compare.md) under {compare_dir}")
-    rows = doc.read_text().split("\n")
-    start = next((k for k, row in enumerate(rows) if row.startswith("## Baselines ")), None)
-    if start is None:
+    new = _replace_heading(doc.read_text(), "## Baselines ", ("## ", "<!-- "), lines)
+    if new is None:
         raise SystemExit(f"error: {doc} has no '## Baselines' section; write the whole page (scripts/results.py RUNS)")
-    end = next((k for k in range(start + 1, len(rows)) if rows[k].startswith(("## ", "<!-- "))), len(rows))
-    doc.write_text("\n".join([*rows[:start], *lines, *rows[end:]]))
+    doc.write_text(new)
     return sum(line.startswith("### ") for line in lines)
 
 
