@@ -30,6 +30,7 @@ import numpy as np
 import torch
 
 from torchgrow.bodies import Biped, PhysicsLegged, make_body
+from torchgrow.bodies.mujoco.actuator import PulseActuators
 from torchgrow.engine import evaluate, simulate
 from torchgrow.es import MuPlusLambda
 from torchgrow.genome import Candidates, GenomeSpec, Population
@@ -42,7 +43,6 @@ PLANS = {7: [2, 2, 3], 23: [5, 3, 2, 4, 4, 5], 35: [5] * 7}
 PHYSICS_PLANS = {7: [4, 3], 23: [5, 3, 2, 4, 4, 5], 35: [5] * 7}
 """Module sizes of the quadruped networks (4 actuators: the first module needs >= 4 neurons)."""
 PHYSICS_BODY = "mujoco_quadruped"
-SUBSTEPS = 2
 TARGET_OVERHEAD = 0.25
 """The physics generation may cost at most this much more than the raw physics."""
 
@@ -169,25 +169,18 @@ def bench(
 
 
 def physics_body(steps: int = 500, threads: int = 2) -> PhysicsLegged:
-    """The benchmark's physics body: ``mujoco_quadruped``, dof 1, ``SUBSTEPS`` substeps."""
-    return make_body(PHYSICS_BODY, dof=1, steps=steps, substeps=SUBSTEPS, threads=threads)
+    """The benchmark's physics body: ``mujoco_quadruped``, dof 1, its default substeps."""
+    return make_body(PHYSICS_BODY, dof=1, steps=steps, threads=threads)
 
 
 def ctrl_sequence(body: PhysicsLegged, fire: torch.Tensor) -> np.ndarray:
     """The controls (T, P, n_actuators) that ``PhysicsEpisode.step`` writes for the commands ``fire``."""
     cmd = fire.detach().cpu().numpy()
     steps, p, _ = cmd.shape
-    n = len(body.legs)
-    counter = np.zeros((p, n), dtype=np.int64)
+    actuators = PulseActuators(body, p)
     ctrl = np.zeros((steps, p, body.model.nu))
-    lift_target = np.array([1.0 if leg.y >= 0 else -1.0 for leg in body.spec.legs]) * body.spec.lift
     for k in range(steps):
-        counter += np.where(cmd[k, :, :n], 1, -1)
-        np.clip(counter, 0, body.positions, out=counter)
-        ctrl[k, :, :n] = counter * (2.0 * body.hip_range / body.positions) - body.hip_range
-        if body.dof == 2:
-            lifted = cmd[k, :, n:] if body.lift_pulse == 1 else ~cmd[k, :, n:]
-            ctrl[k, :, n:] = np.where(lifted, lift_target, 0.0)
+        actuators.step(cmd[k], ctrl[k])
     return ctrl
 
 
@@ -281,7 +274,7 @@ def run(
         result |= {
             "physics_body": PHYSICS_BODY,
             "physics_dof": 1,
-            "physics_substeps": SUBSTEPS,
+            "physics_substeps": physics_body(steps=1, threads=1).substeps,
             "physics_threads": threads,
             "mujoco": mujoco.__version__,
             "physics_ms_per_generation": per_size(prs, "physics_ms_per_generation", 1),

@@ -91,11 +91,12 @@ class PhysicsSchema:
     hip_range: float = 0.5
     dof: int = 1
     steps: int = 500
-    substeps: int = 2
+    substeps: int = 5
     sensors: List[str] = field(default_factory=list)  # noqa: UP006
     threads: int = 0
     lift_pulse: int = 1
     lift_positions: int = 10
+    slew: int = 1
 
 
 def neuron_schema(model: NeuronModel) -> type:

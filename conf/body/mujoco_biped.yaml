@@ -11,8 +11,9 @@ positions: 50
 hip_range: 0.5
 dof: 1             # the mudskipper has one active DOF per leg
 steps: 500
-substeps: 2
+substeps: 5
 sensors: []
 threads: 0
 lift_pulse: 1
 lift_positions: 10  # dof 2: the lift's own counter (5.4's "same motor mechanism"): 10 steps to a full lift
+slew: 1

@@ -12,7 +12,8 @@ positions: 50      # the thesis' 50-position actuator (5.4)
 hip_range: 0.5     # radians either side of hanging straight down
 dof: 1
 steps: 500         # network steps per episode
-substeps: 2        # physics steps (0.005 s) per network step: 500 steps = 5 s
+substeps: 5        # physics steps (0.002 s) per network step: 500 steps = 5 s
+slew: 1            # counter positions per step (1: the thesis; more: a faster hip, docs/physics.md "Headroom")
 sensors: []        # any of hip, contact, tilt: fed to the network (closed loop)
 threads: 0         # mujoco.batch threads (0: one per CPU); results are the same at any count
 lift_pulse: 1      # dof 2: 1 lifts a leg on a fired output, 0 on a silent one

@@ -128,7 +128,10 @@ def test_the_engine_scores_a_network_as_the_body_scores_its_commands():
     assert torch.equal(body.rollout(fire).fitness, sim.fitness)
     assert body.max_fitness is None
     gait = sim.report(body)
-    assert set(gait) == {"distance_m", "speed_m_s", "flipped", "hip_sweep", "strokes", "mean_stroke", "strides"}
+    assert set(gait) == {
+        "distance_m", "speed_m_s", "flipped", "hip_sweep", "strokes", "mean_stroke", "strides", "ceiling_m",
+        "share_of_ceiling",
+    }
     assert set(gait["hip_sweep"]) == {"FL", "FR", "RL", "RR"}
 
 

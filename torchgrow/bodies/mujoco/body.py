@@ -52,7 +52,7 @@ import torch
 
 from torchgrow.bodies.base import Body, Rollout
 from torchgrow.bodies.mujoco.episode import FLIP_COS, PhysicsEpisode
-from torchgrow.bodies.mujoco.model import TIMESTEP, ModelSpec, biped_spec, build, quadruped_spec
+from torchgrow.bodies.mujoco.model import ModelSpec, biped_spec, build, leg_reach, quadruped_spec
 from torchgrow.bodies.mujoco.strokes import MIN_STROKES, STRIDE_SHARE, power_strokes
 
 SENSORS = ("hip", "contact", "tilt")
@@ -90,11 +90,12 @@ class PhysicsLegged(Body):
         hip_range: float = 0.5,
         dof: int = 1,
         steps: int = 500,
-        substeps: int = 2,
+        substeps: int = 5,
         sensors: list[str] | tuple[str, ...] = (),
         threads: int = 0,
         lift_pulse: int = 1,
         lift_positions: int = 10,
+        slew: int = 1,
     ) -> None:
         if not mujoco_available():
             raise ValueError(NEEDS)
@@ -115,7 +116,9 @@ class PhysicsLegged(Body):
             raise ValueError(f"lift_pulse={lift_pulse}: expected 1 (a fired output lifts the leg) or 0 (a silent one)")
         if isinstance(lift_positions, bool) or not isinstance(lift_positions, int) or lift_positions < 1:
             raise ValueError(f"lift_positions={lift_positions!r}: expected an integer >= 1 (steps to a full lift)")
-        self.lift_positions = lift_positions
+        if isinstance(slew, bool) or not isinstance(slew, int) or not 1 <= slew <= positions:
+            raise ValueError(f"slew={slew!r}: expected an integer in [1, positions={positions}] (positions a step)")
+        self.lift_positions, self.slew = lift_positions, slew
         unknown = [s for s in sensors if s not in SENSORS]
         if unknown or len(set(sensors)) != len(sensors):
             raise ValueError(f"sensors={list(sensors)}: expected distinct names from {', '.join(SENSORS)}")
@@ -156,7 +159,25 @@ class PhysicsLegged(Body):
     @property
     def seconds_per_step(self) -> float:
         """Simulated seconds per network step."""
-        return self.substeps * TIMESTEP
+        return self.substeps * self.spec.timestep
+
+    @property
+    def speed_limit(self) -> float:
+        """The kinematic speed ceiling (m/s): the hip's fastest turn times the stance lever.
+
+        ``v_max = slew * (2 hip_range / positions) / seconds_per_step * leg_reach``: the counter turns a hip
+        at most ``slew`` positions of ``2 hip_range / positions`` radians a network step, and a stance foot
+        rolling without slipping carries its hip forward at that rate times the hip's height over the
+        contact, at most ``leg_reach`` (``model.leg_reach``).  A gait goes past it only by sliding,
+        gliding or pitching the torso.  1-DOF quadruped at slew 1: 2 rad/s x 0.117 m = 0.234 m/s.
+        """
+        omega = self.slew * (2.0 * self.hip_range / self.positions) / self.seconds_per_step
+        return omega * leg_reach(self.spec)
+
+    @property
+    def distance_limit(self) -> float:
+        """The kinematic ceiling on the episode's distance (m): ``speed_limit`` times the episode's seconds."""
+        return self.speed_limit * self.steps * self.seconds_per_step
 
     # --- the Body protocol ---
 
@@ -207,6 +228,8 @@ class PhysicsLegged(Body):
             "strokes": {leg: len(k) for leg, k in zip(self.legs, strokes, strict=True)},
             "mean_stroke": round(float(np.mean(lengths)), 2) if lengths else 0.0,
             "strides": all(len(k) >= MIN_STROKES for k in strokes),
+            "ceiling_m": round(self.distance_limit, 4),
+            "share_of_ceiling": round(distance / self.distance_limit, 4),
         }
 
     def film(self, fire: torch.Tensor, png: Any, gif: Any = None, *, title: str = "") -> str | None:
@@ -225,10 +248,13 @@ class PhysicsLegged(Body):
             "dof": self.dof,
             "lift_pulse": self.lift_pulse,
             "lift_positions": self.lift_positions,
+            "slew": self.slew,
             "substeps": self.substeps,
             "seconds_per_step": self.seconds_per_step,
             "sensors": list(self.sensors),
             "physics": "mujoco",
+            "speed_limit_m_s": round(self.speed_limit, 5),
+            "distance_limit_m": round(self.distance_limit, 4),
         }
 
     def settings(self) -> dict:
@@ -243,6 +269,7 @@ class PhysicsLegged(Body):
             "threads": self.threads,
             "lift_pulse": self.lift_pulse,
             "lift_positions": self.lift_positions,
+            "slew": self.slew,
         }
 
 

@@ -16,6 +16,7 @@ import numpy as np
 import torch
 
 from torchgrow.bodies.base import Episode, Rollout
+from torchgrow.bodies.mujoco.actuator import PulseActuators
 
 if TYPE_CHECKING:
     from torchgrow.bodies.mujoco.body import PhysicsLegged
@@ -35,19 +36,25 @@ class PhysicsEpisode(Episode):
         self.xmat = self.sim.bind("xmat")
         self.geom_xpos = self.sim.bind("geom_xpos") if "contact" in body.sensors else None
         self.sim.forward()
-        n = len(body.legs)
         self.hip_adr = np.array([m.joint(f"{leg}_hip").qposadr[0] for leg in body.legs])
         self.foot_ids = np.array([m.geom(f"{leg}_foot").id for leg in body.legs])
         self.foot_size = float(m.geom_size[self.foot_ids[0], 0])
         self.torso = m.body("torso").id
-        side = np.array([1.0 if leg.y >= 0 else -1.0 for leg in body.spec.legs])
-        self.lift_target = side * body.spec.lift
-        self.lift_counter = np.zeros((batch, n), dtype=np.int64)
-        self.counter = np.zeros((batch, n), dtype=np.int64)
+        self.actuators = PulseActuators(body, batch)
         self.x0 = self.qpos[:, 0].copy()
         self.frozen = np.full(batch, np.nan)
         self.angles: list[np.ndarray] = []
         self.sensors = self._sensors()
+
+    @property
+    def counter(self) -> np.ndarray:
+        """The hip counters (P, legs)."""
+        return self.actuators.counter
+
+    @property
+    def lift_counter(self) -> np.ndarray:
+        """The lift counters (P, legs), 2 DOF."""
+        return self.actuators.lift_counter
 
     def _sensors(self) -> torch.Tensor | None:
         body = self.body
@@ -68,16 +75,7 @@ class PhysicsEpisode(Episode):
     def step(self, fire: torch.Tensor) -> torch.Tensor | None:
         """Apply one step's commands (P, n_actuators) bool, advance the physics, return the sensors."""
         body = self.body
-        n = len(body.legs)
-        cmd = fire.detach().to("cpu").numpy()
-        self.counter += np.where(cmd[:, :n], 1, -1)
-        np.clip(self.counter, 0, body.positions, out=self.counter)
-        self.ctrl[:, :n] = self.counter * (2.0 * body.hip_range / body.positions) - body.hip_range
-        if body.dof == 2:
-            lifted = cmd[:, n:] if body.lift_pulse == 1 else ~cmd[:, n:]
-            self.lift_counter += np.where(lifted, 1, -1)
-            np.clip(self.lift_counter, 0, body.lift_positions, out=self.lift_counter)
-            self.ctrl[:, n:] = self.lift_counter * (self.lift_target / body.lift_positions)
+        self.actuators.step(fire.detach().to("cpu").numpy(), self.ctrl)
         self.sim.step(nstep=body.substeps)
         up = self.xmat[:, self.torso, 8]
         flipping = (up < FLIP_COS) & np.isnan(self.frozen)

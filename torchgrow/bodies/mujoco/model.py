@@ -35,11 +35,14 @@ milliseconds of MuJoCo per candidate.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
-TIMESTEP = 0.005
-"""Physics step in seconds; ``substeps`` of them make one network step."""
+FOOT_RADIUS = 0.018
+"""The ball foot's radius (m)."""
+TIMESTEP = 0.002
+"""Physics step in seconds; ``substeps`` of them make one network step (5: 0.01 s)."""
 
 
 @dataclass(frozen=True)
@@ -77,9 +80,26 @@ class ModelSpec:
     knee_rest: float = 0.3
     knee_damping: float = 0.02
     armature: float = 0.002
+    knee_armature: float = 0.0
+    timestep: float = TIMESTEP
+    solref: tuple[float, float] = (0.004, 1.0)
+    solimp: tuple[float, float, float] = (0.95, 0.99, 0.001)
+    limit_solref: tuple[float, float] = (0.004, 1.0)
     friction: float = 1.0
     belly_friction: float = 0.1
     hip_z: float = 0.06
+
+
+def leg_reach(spec: ModelSpec) -> float:
+    """The hip's height over the ground when its leg stands upright, knee on its stop: the stance lever (m).
+
+    The thigh ``t`` and the shank ``s``, bent back ``knee_rest`` at the knee, put the foot's centre
+    ``l = sqrt(t^2 + s^2 + 2 t s cos(knee_rest))`` from the hip; the ball foot of radius ``r`` rolls on
+    the ground, so its contact point is the leg's instantaneous centre of rotation and the hip moves
+    horizontally at ``omega * (height of the hip over the contact)``, at most ``omega * (l + r)``.
+    """
+    t, s = spec.thigh, spec.shank
+    return math.sqrt(t * t + s * s + 2 * t * s * math.cos(spec.knee_rest)) + FOOT_RADIUS
 
 
 def quadruped_spec(dof: int, hip_range: float) -> ModelSpec:
@@ -109,7 +129,9 @@ def biped_spec(dof: int, hip_range: float) -> ModelSpec:
 def _leg(leg: LegLayout, spec: ModelSpec) -> str:
     knee = (  # the passive knee: bent back at rest, held on its stop by a preloaded spring; folds further up (5.4)
         f'<joint name="{leg.name}_knee" axis="0 1 0" range="{spec.knee_rest:g} {spec.knee_rest + 1.2:g}" '
-        f'stiffness="{spec.knee_stiffness}" springref="0" damping="{spec.knee_damping}" armature="{spec.armature}"/>'
+        f'stiffness="{spec.knee_stiffness}" springref="0" damping="{spec.knee_damping}" '
+        f'armature="{spec.knee_armature}" '
+        f'solreflimit="{_v(spec.limit_solref)}"/>'
     )
     lift = ""
     if spec.dof == 2:  # the active lift (5.4, 7.3): the leg rolls outwards about the body's long axis
@@ -129,10 +151,14 @@ def _leg(leg: LegLayout, spec: ModelSpec) -> str:
         {knee}
         <geom name="{leg.name}_shank" type="capsule" fromto="0 0 0 0 0 {-spec.shank}" size="0.01" mass="0.05"
               contype="2" conaffinity="1"/>
-        <geom name="{leg.name}_foot" type="sphere" pos="0 0 {-spec.shank}" size="0.018" mass="0.02"
+        <geom name="{leg.name}_foot" type="sphere" pos="0 0 {-spec.shank}" size="{FOOT_RADIUS}" mass="0.02"
               contype="2" conaffinity="1" friction="{spec.friction} 0.01 0.001"/>
       </body>
     </body>"""
+
+
+def _v(values: tuple[float, ...]) -> str:
+    return " ".join(f"{v:g}" for v in values)
 
 
 def _side(leg: LegLayout) -> int:
@@ -143,7 +169,7 @@ def _side(leg: LegLayout) -> int:
 def mjcf(spec: ModelSpec) -> str:
     """The MJCF text of the body described by ``spec``."""
     hx, hy, hz = spec.torso
-    height = spec.thigh + spec.shank + 0.018 + 0.005 - spec.hip_z
+    height = spec.thigh + spec.shank + FOOT_RADIUS + 0.005 - spec.hip_z
     skid = ""
     if spec.skid is not None:  # two skids under the rear corners: the torso rests on them and cannot roll
         skid = "".join(
@@ -171,7 +197,8 @@ def mjcf(spec: ModelSpec) -> str:
         ]
     return f"""<mujoco model="torchgrow_legged">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="{TIMESTEP}" integrator="implicitfast"/>
+  <option timestep="{spec.timestep:g}" integrator="implicitfast"/>
+  <default><geom solref="{_v(spec.solref)}" solimp="{_v(spec.solimp)}"/></default>
   <visual><global offwidth="640" offheight="480"/></visual>
   <asset>
     <texture name="grid" type="2d" builtin="checker" rgb1=".85 .85 .85" rgb2=".65 .65 .65" width="256" height="256"/>
