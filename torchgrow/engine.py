@@ -22,7 +22,7 @@ from typing import Any
 
 import torch
 
-from torchgrow.bodies.base import Body, Episode
+from torchgrow.bodies.base import Body, Episode, pool_episodes
 from torchgrow.genome import Candidates, GenomeSpec, Population
 from torchgrow.network import ModularNetwork
 from torchgrow.neurons import FIRING_LEVEL, NeuronModel
@@ -176,6 +176,17 @@ def run_closed_loop(cand: Candidates, model: NeuronModel, steps: int, episode: E
     return record[1:, :, 0]
 
 
+def repeat_candidates(cand: Candidates, k: int) -> Candidates:
+    """Each candidate ``k`` times in a row (copy j of candidate c at ``c * k + j``): one per episode (5.5)."""
+    return Candidates(
+        cand.w_s.repeat_interleave(k, 0),
+        cand.w_n.repeat_interleave(k, 0),
+        {name: v.repeat_interleave(k, 0) for name, v in cand.params.items()},
+        cand.outputs,
+        cand.sweep,
+    )
+
+
 def simulate(cand: Candidates, model: NeuronModel, body: Body, *, steps: int | None = None) -> Simulation:
     """Simulate every candidate network driving its own copy of ``body``."""
     steps = body.steps if steps is None else steps
@@ -185,9 +196,11 @@ def simulate(cand: Candidates, model: NeuronModel, body: Body, *, steps: int | N
     if cand.w_s.shape[2] != body.n_sensors:
         raise ValueError(f"network hears {cand.w_s.shape[2]} sensors, body {body.name!r} has {body.n_sensors}")
     if body.stepwise:
-        episode = body.start(p, device=cand.w_n.device, dtype=cand.w_n.dtype)
-        outputs = run_closed_loop(cand, model, steps, episode)
-        roll = episode.finish()
+        k = body.episodes
+        copies = cand if k == 1 else repeat_candidates(cand, k)
+        episode = body.start(p * k, device=cand.w_n.device, dtype=cand.w_n.dtype)
+        outputs = run_closed_loop(copies, model, steps, episode)[:, ::k]
+        roll = pool_episodes(episode.finish(), k)
     else:
         sensors = body.sensor_inputs(p, device=cand.w_n.device, dtype=cand.w_n.dtype)
         sweep = (cand.sweep or None) if body.sweep else None

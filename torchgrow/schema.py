@@ -22,6 +22,7 @@ from typing import Any, List, Optional, get_args, get_origin, get_type_hints  # 
 from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING
 
+from torchgrow.bodies.mujoco.terrain import TerrainPlan
 from torchgrow.es import MuPlusLambda
 from torchgrow.evaluator.plan import EvaluatorPlan
 from torchgrow.neurons import NEURONS, NeuronModel
@@ -97,6 +98,7 @@ class PhysicsSchema:
     lift_pulse: int = 1
     lift_positions: int = 10
     slew: int = 1
+    terrain: TerrainSchema = field(default_factory=lambda: TerrainSchema())  # rough ground (5.5), terrain.py
 
 
 def neuron_schema(model: NeuronModel) -> type:
@@ -136,6 +138,7 @@ class PlacementSchema:
     name: str = "free"
 
 
+TerrainSchema = schema_of(TerrainPlan, "TerrainSchema")  # ``body.terrain``: a physics body's ground (5.5)
 ESSchema = schema_of(MuPlusLambda, "ESSchema")  # ``es=default``: the (mu + lambda) ES (5.3)
 GrowthSchema = schema_of(GrowthPlan, "GrowthSchema")  # ``growth``: the module plan and stopping rules (5.6)
 CheckpointSchema = schema_of(CheckpointPlan, "CheckpointSchema")  # ``checkpoint``: when and how many

@@ -76,6 +76,20 @@ class Episode(ABC):
         """The episode's fitness, joint positions and extras."""
 
 
+def pool_episodes(roll: Rollout, episodes: int) -> Rollout:
+    """One candidate's ``episodes`` copies (interleaved: copy j of candidate c at ``c * episodes + j``) pooled.
+
+    Fitness is the mean over the copies; the positions and extras are those of each candidate's first
+    copy, and ``extras["episode_fitness"]`` holds every copy's fitness, (P, episodes).
+    """
+    if episodes == 1:
+        return roll
+    per = roll.fitness.view(-1, episodes)
+    extras = {k: v[::episodes] for k, v in roll.extras.items()}
+    extras["episode_fitness"] = per
+    return Rollout(per.mean(1), roll.positions[:, ::episodes], extras=extras)
+
+
 class Body(ABC):
     """A batched robot body and its environment (thesis 5.4, 5.5)."""
 
@@ -94,6 +108,16 @@ class Body(ABC):
     """Bodies whose legs have a lift joint: the output level that lifts a foot (1 fired, 0 silent, 7.3)."""
     seconds_per_step: float | None = None
     """Simulated seconds per step for a body with a clock (physics), None for the step-counting bodies."""
+    episodes: int = 1
+    """Episodes that score one candidate (copies of the body in different environments, 5.5); fitness is their mean."""
+
+    def vary(self, generator: torch.Generator) -> Body:
+        """The body whose environments score the next generation, drawn from the run's generator (5.5).
+
+        The default is the body itself, drawing nothing: one fixed environment.  A body on rough ground
+        returns a copy on ``episodes`` new terrains, the same for every candidate of the generation.
+        """
+        return self
 
     def sensor_inputs(self, batch: int, *, device: torch.device, dtype: torch.dtype) -> torch.Tensor | None:
         """Sensor values (T, P, n_sensors) over the evaluation, or None without sensors."""

@@ -11,6 +11,8 @@ elite into the network (or discards a front module that lost fitness, 6.4).
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import torch
 
 from torchgrow.bodies.base import Body
@@ -76,7 +78,7 @@ def first_population(
 ) -> tuple[Population, torch.Tensor, ESState]:
     """A fresh random population for ``spec``, evaluated on ``body``, and its elite (5.3)."""
     pop = stage.es.init(spec, generator, torch.device(device))
-    fitness = score(spec, pop, body, where, scorer)
+    fitness = score(spec, pop, body.vary(generator), where, scorer)
     return pop, fitness, stage.es.tell(None, pop, fitness)
 
 
@@ -122,8 +124,17 @@ def next_generation(
 ) -> torch.Tensor:
     """One (mu + lambda) generation of the module: children asked, scored and told (5.3); their fitness."""
     children = stage.es.ask(cur.es, spec, generator)
-    fitness = score(spec, children, body, f"module {cur.index + 1}, generation {cur.generations + 1}", scorer)
-    cur.es = stage.es.tell(cur.es, children, fitness)
+    where = f"module {cur.index + 1}, generation {cur.generations + 1}"
+    scored = body.vary(generator)
+    if scored is body:
+        fitness = score(spec, children, body, where, scorer)
+        elite = cur.es
+    else:  # new environments (5.5): the elite is scored again on them beside its children
+        mu = len(cur.es.parents)
+        both = score(spec, Population.cat([cur.es.parents, children]), scored, where, scorer)
+        elite, fitness = replace(cur.es, fitness=both[:mu]), both[mu:]
+        cur.evaluations += mu
+    cur.es = stage.es.tell(elite, children, fitness)
     cur.generations += 1
     cur.evaluations += len(children)
     cur.stale = 0 if cur.es.best_fitness > cur.best else cur.stale + 1

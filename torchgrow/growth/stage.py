@@ -79,6 +79,10 @@ def enter_stage(state: GrowthState, settings: Settings, k: int) -> None:
         st.body.bind(state.parts)
     if k and st.isolated:
         state.network = ModularNetwork(neuron=settings.neuron.name, n_sensors=st.body.n_sensors)
+    elif st.body.n_sensors > state.network.n_sensors and st.source is None:
+        # a deconstrained body with more senses (5.5): the new sensors follow the old, which keep their
+        # places; the frozen modules go on hearing only the sensors they were grown with
+        state.network.n_sensors = st.body.n_sensors
     if st.source is not None:
         _load_source(state, st, settings.neuron.name)
     if st.copies > 1:

@@ -44,16 +44,19 @@ as the step-counting legs' do; ``Rollout.extras`` carries ``flipped``,
 
 from __future__ import annotations
 
+import copy
 import os
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
 import torch
 
-from torchgrow.bodies.base import Body, Rollout
+from torchgrow.bodies.base import Body, Rollout, pool_episodes
 from torchgrow.bodies.mujoco.episode import FLIP_COS, PhysicsEpisode
 from torchgrow.bodies.mujoco.model import ModelSpec, biped_spec, build, leg_reach, quadruped_spec
 from torchgrow.bodies.mujoco.strokes import MIN_STROKES, STRIDE_SHARE, power_strokes
+from torchgrow.bodies.mujoco.terrain import TerrainPlan, gravity, half_height, slope_of, tile_names, tile_tops
 
 SENSORS = ("hip", "contact", "tilt")
 
@@ -96,6 +99,7 @@ class PhysicsLegged(Body):
         lift_pulse: int = 1,
         lift_positions: int = 10,
         slew: int = 1,
+        terrain: dict[str, Any] | TerrainPlan | None = None,
     ) -> None:
         if not mujoco_available():
             raise ValueError(NEEDS)
@@ -125,7 +129,10 @@ class PhysicsLegged(Body):
         self.positions, self.hip_range, self.dof = positions, float(hip_range), dof
         self.steps, self.substeps, self.threads, self.lift_pulse = steps, substeps, threads, int(lift_pulse)
         self.sensors = tuple(sensors)
-        self.spec: ModelSpec = self.spec_of(dof, self.hip_range)
+        self.terrain = terrain if isinstance(terrain, TerrainPlan) else TerrainPlan(**dict(terrain or {}))
+        self.spec: ModelSpec = replace(self.spec_of(dof, self.hip_range), terrain=self.terrain)
+        self.terrains: tuple[int, ...] = self.terrain.holdout_seeds() if self.terrain.rough else ()
+        self.episodes = len(self.terrains) or 1
         self.legs = tuple(leg.name for leg in self.spec.legs)
         n = len(self.legs)
         self.n_actuators = n * dof
@@ -143,13 +150,50 @@ class PhysicsLegged(Body):
         return self._model
 
     def batch(self, nsim: int) -> Any:
-        """The body's ``mujoco.batch.Batch`` of ``nsim`` simulations, reset to the start pose."""
+        """The body's ``mujoco.batch.Batch`` of ``nsim`` simulations, reset to the start pose.
+
+        On rough ground simulation i stands on terrain ``terrains[i % episodes]``: its tiles' heights and
+        its gravity are that simulation's own (``terrain.py``).
+        """
         if nsim not in self._batches:
             threads = self.threads or os.cpu_count() or 1
             self._batches[nsim] = _batch_module().Batch(self.model, nsim, nthread=min(threads, nsim))
         b = self._batches[nsim]
+        if self.terrains:
+            pick = np.arange(nsim) % len(self.terrains)
+            tops = np.stack([tile_tops(self.terrain, s) for s in self.terrains])[pick]
+            b.expand("geom_pos")[:, self._tile_ids(), 2] = tops - half_height(self.terrain)
+            b.expand("opt.gravity")[:] = np.array([gravity(slope_of(self.terrain, s)) for s in self.terrains])[pick]
         b.reset(keyframe=0)
         return b
+
+    def _tile_ids(self) -> np.ndarray:
+        return np.array([self.model.geom(name).id for name in tile_names(self.terrain)])
+
+    def up(self, nsim: int) -> np.ndarray:
+        """The world's up direction (against gravity) of each of ``nsim`` simulations, (nsim, 3)."""
+        if not self.terrains:
+            return np.tile([0.0, 0.0, 1.0], (nsim, 1))
+        g = np.array([gravity(slope_of(self.terrain, s)) for s in self.terrains])
+        up = -g / np.linalg.norm(g, axis=1, keepdims=True)
+        return up[np.arange(nsim) % len(self.terrains)]
+
+    def vary(self, generator: torch.Generator) -> PhysicsLegged:
+        """On rough ground, a copy on ``terrain.episodes`` terrains drawn from ``generator`` (5.5); else itself."""
+        if not self.terrain.rough:
+            return self
+        drawn = copy.copy(self)
+        drawn.terrains = self.terrain.draw(generator)
+        drawn.episodes = len(drawn.terrains)
+        return drawn
+
+    def on_terrains(self, seeds: tuple[int, ...]) -> PhysicsLegged:
+        """A copy of this rough body scored on the terrains ``seeds`` (say, one held-out terrain)."""
+        if not self.terrain.rough:
+            raise ValueError(f"body {self.name!r} is on flat ground (terrain.bumps and terrain.slope are 0)")
+        placed = copy.copy(self)
+        placed.terrains, placed.episodes = tuple(seeds), len(seeds)
+        return placed
 
     def __getstate__(self) -> dict:
         state = dict(self.__dict__)
@@ -191,12 +235,14 @@ class PhysicsLegged(Body):
         return PhysicsEpisode(self, batch, device=device, dtype=dtype)
 
     def rollout(self, fire: torch.Tensor) -> Rollout:
-        """Play the commands ``fire`` (T, P, n_actuators) open loop through an episode."""
+        """Play the commands ``fire`` (T, P, n_actuators) open loop through an episode (on each terrain)."""
+        k = self.episodes
+        fire = fire if k == 1 else fire.repeat_interleave(k, 1)
         steps, batch, _ = fire.shape
         ep = self.start(batch, device=fire.device, dtype=torch.float32)
-        for k in range(steps):
-            ep.step(fire[k])
-        return ep.finish()
+        for t in range(steps):
+            ep.step(fire[t])
+        return pool_episodes(ep.finish(), k)
 
     def leg_range(self) -> tuple[int, int] | None:
         """No ground-contact band: under physics the ground decides where a foot pushes."""
@@ -253,6 +299,7 @@ class PhysicsLegged(Body):
             "seconds_per_step": self.seconds_per_step,
             "sensors": list(self.sensors),
             "physics": "mujoco",
+            "terrain": vars(self.terrain) if self.terrain.rough else None,
             "speed_limit_m_s": round(self.speed_limit, 5),
             "distance_limit_m": round(self.distance_limit, 4),
         }
@@ -270,6 +317,7 @@ class PhysicsLegged(Body):
             "lift_pulse": self.lift_pulse,
             "lift_positions": self.lift_positions,
             "slew": self.slew,
+            "terrain": dict(vars(self.terrain)),
         }
 
 

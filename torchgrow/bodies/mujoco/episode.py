@@ -34,11 +34,11 @@ class PhysicsEpisode(Episode):
         self.sim = body.batch(batch)
         self.qpos, self.ctrl = self.sim.bind("qpos"), self.sim.bind("ctrl")
         self.xmat = self.sim.bind("xmat")
-        self.geom_xpos = self.sim.bind("geom_xpos") if "contact" in body.sensors else None
+        self.touch = self.sim.bind("sensordata") if "contact" in body.sensors else None
+        self.up = body.up(batch)
         self.sim.forward()
         self.hip_adr = np.array([m.joint(f"{leg}_hip").qposadr[0] for leg in body.legs])
-        self.foot_ids = np.array([m.geom(f"{leg}_foot").id for leg in body.legs])
-        self.foot_size = float(m.geom_size[self.foot_ids[0], 0])
+        self.touch_adr = np.array([m.sensor(f"{leg}_touch").adr[0] for leg in body.legs])
         self.torso = m.body("torso").id
         self.actuators = PulseActuators(body, batch)
         self.x0 = self.qpos[:, 0].copy()
@@ -64,12 +64,12 @@ class PhysicsEpisode(Episode):
         for name in body.sensors:
             if name == "hip":
                 parts.append(np.clip(self.qpos[:, self.hip_adr] / body.hip_range, -1.0, 1.0))
-            elif name == "contact":
-                z = self.geom_xpos[:, self.foot_ids, 2]
-                parts.append(np.where(z < self.foot_size + 0.004, 1.0, -1.0))
-            else:  # tilt: the torso's x axis' vertical part (pitch) and y axis' (roll)
+            elif name == "contact":  # the foot's touch sensor: any force on it, from any ground
+                parts.append(np.where(self.touch[:, self.touch_adr] > 0, 1.0, -1.0))
+            else:  # tilt: the torso's x axis' part along up, against gravity (pitch), and its y axis' (roll)
                 mat = self.xmat[:, self.torso]
-                parts.append(np.stack([-mat[:, 6], mat[:, 7]], axis=1))
+                pitch = -(mat[:, [0, 3, 6]] * self.up).sum(1)
+                parts.append(np.stack([pitch, (mat[:, [1, 4, 7]] * self.up).sum(1)], axis=1))
         return torch.from_numpy(np.concatenate(parts, axis=1)).to(self.device, self.dtype)
 
     def step(self, fire: torch.Tensor) -> torch.Tensor | None:
@@ -77,7 +77,7 @@ class PhysicsEpisode(Episode):
         body = self.body
         self.actuators.step(fire.detach().to("cpu").numpy(), self.ctrl)
         self.sim.step(nstep=body.substeps)
-        up = self.xmat[:, self.torso, 8]
+        up = (self.xmat[:, self.torso][:, [2, 5, 8]] * self.up).sum(1)
         flipping = (up < FLIP_COS) & np.isnan(self.frozen)
         self.frozen[flipping] = self.qpos[flipping, 0] - self.x0[flipping]
         self.angles.append(self.qpos[:, self.hip_adr].copy())

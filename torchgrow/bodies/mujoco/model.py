@@ -39,6 +39,8 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
+from torchgrow.bodies.mujoco.terrain import TerrainPlan, tiles_mjcf
+
 FOOT_RADIUS = 0.018
 """The ball foot's radius (m)."""
 TIMESTEP = 0.002
@@ -85,6 +87,7 @@ class ModelSpec:
     solref: tuple[float, float] = (0.004, 1.0)
     solimp: tuple[float, float, float] = (0.95, 0.99, 0.001)
     limit_solref: tuple[float, float] = (0.004, 1.0)
+    terrain: TerrainPlan | None = None
     friction: float = 1.0
     belly_friction: float = 0.1
     hip_z: float = 0.06
@@ -153,6 +156,7 @@ def _leg(leg: LegLayout, spec: ModelSpec) -> str:
               contype="2" conaffinity="1"/>
         <geom name="{leg.name}_foot" type="sphere" pos="0 0 {-spec.shank}" size="{FOOT_RADIUS}" mass="0.02"
               contype="2" conaffinity="1" friction="{spec.friction} 0.01 0.001"/>
+        <site name="{leg.name}_touch" type="sphere" pos="0 0 {-spec.shank}" size="{FOOT_RADIUS + 0.002:g}"/>
       </body>
     </body>"""
 
@@ -178,6 +182,8 @@ def mjcf(spec: ModelSpec) -> str:
             for side, sy in (("left", 1), ("right", -1))
         )
     legs = "".join(_leg(leg, spec) for leg in spec.legs)
+    rough = spec.terrain is not None and spec.terrain.rough
+    ground = tiles_mjcf(spec.terrain) if rough else ""  # rough ground (5.5): tiles raised over the floor
     # the start pose: every hip fully forward (the counter's position 0, 5.4), knees straight, feet down
     per_leg = [-spec.hip_range, 0.0, spec.knee_rest] if spec.dof == 2 else [-spec.hip_range, spec.knee_rest]
     root = [0.0, 0.0, height + hz, 1.0, 0.0, 0.0, 0.0]
@@ -208,6 +214,7 @@ def mjcf(spec: ModelSpec) -> str:
     <light pos="0 0 3" dir="0 0 -1" directional="true"/>
     <geom name="floor" type="plane" size="0 0 0.05" material="grid" contype="1" conaffinity="2"
           friction="0.01 0.001 0.0001"/>
+    {ground}
     <body name="torso" pos="0 0 {height + hz}">
       <freejoint name="root"/>
       <geom name="torso" type="box" size="{hx} {hy} {hz}" mass="{spec.torso_mass}" rgba=".3 .5 .8 1"
@@ -219,6 +226,9 @@ def mjcf(spec: ModelSpec) -> str:
   <actuator>
     {"".join(actuators)}
   </actuator>
+  <sensor>
+    {"".join(f'<touch name="{leg.name}_touch" site="{leg.name}_touch"/>' for leg in spec.legs)}
+  </sensor>
   <keyframe>
     <key name="start" qpos="{start}" ctrl="{ctrl}"/>
   </keyframe>

@@ -103,7 +103,7 @@ def _replay(body: Any, fire: torch.Tensor, at: Iterable[int], width: int, height
     ep = body.start(1, device=torch.device("cpu"), dtype=torch.float32)
     model = ep.sim.get_model(0)
     data = None
-    with _renderer(body.model, height, width) as renderer:
+    with _renderer(model, height, width) as renderer:
 
         def grab(step: int) -> None:
             nonlocal data
