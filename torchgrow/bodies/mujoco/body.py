@@ -259,12 +259,18 @@ class PhysicsLegged(Body):
         point to the next that covers at least ``STRIDE_SHARE`` of the hip's
         range (``power_strokes``); the gait *strides* when every leg makes at
         least ``MIN_STROKES`` of them (one is a lunge, smaller swings a shuffle).
-        ``hip_sweep``: the share of its range each hip covered in the episode.
+        ``hip_sweep``: the share of its range each hip covered in the episode.  On rough ground the
+        distance is the mean over the terrains scored (each in ``terrain_distances_m``); the strokes are
+        those of the first terrain's episode.
         """
         pos = positions.detach().cpu().double().numpy()
         sweep = (pos.max(0) - pos.min(0)) / self.positions if len(pos) else np.zeros(len(self.legs))
         strokes = [power_strokes(pos[:, j], STRIDE_SHARE * self.positions) for j in range(pos.shape[1])]
         distance = float(extras["distance"][0])
+        per_terrain = extras.get("episode_fitness")
+        if per_terrain is not None:  # rough ground: the mean over the terrains scored (the held-out ones)
+            distances = [round(float(d), 4) for d in per_terrain[0]]
+            distance = float(per_terrain[0].double().mean())
         lengths = [x for leg in strokes for x in leg]
         return {
             "distance_m": round(distance, 4),
@@ -276,6 +282,7 @@ class PhysicsLegged(Body):
             "strides": all(len(k) >= MIN_STROKES for k in strokes),
             "ceiling_m": round(self.distance_limit, 4),
             "share_of_ceiling": round(distance / self.distance_limit, 4),
+            **({"terrain_distances_m": distances} if per_terrain is not None else {}),
         }
 
     def film(self, fire: torch.Tensor, png: Any, gif: Any = None, *, title: str = "") -> str | None:
