@@ -11,12 +11,14 @@ rendered again (filmstrip and GIF) and its leg trace copied beside the pages.
 from __future__ import annotations
 
 import argparse
+import csv
 import json
 import shutil
 import statistics
 from pathlib import Path
 
-from torchgrow.bodies import make_body
+from torchgrow.baselines.task import load_task
+from torchgrow.bodies import PhysicsLegged, make_body
 from torchgrow.engine import simulate_network
 from torchgrow.io import load_network
 from torchgrow.neurons import FIRING_LEVEL
@@ -30,7 +32,7 @@ from torchgrow.physics_report import (
 )
 
 ROOT = Path(__file__).resolve().parents[1]
-EXPERIMENTS = ("mujoco_trot", "mujoco_trot_2dof", "mujoco_biped")
+EXPERIMENTS = ("mujoco_trot", "mujoco_trot_fast", "mujoco_trot_rough", "mujoco_trot_2dof", "mujoco_biped")
 
 
 def _median_run(runs: list[dict]) -> dict:
@@ -47,13 +49,25 @@ def film(network_file: Path, png: Path) -> str | None:
     return body.film(fire, png, png.with_suffix(".gif"), title=f"{network_file.parent.name}: {net.module_sizes}")
 
 
+def task_of(compare: Path) -> str:
+    """The task a comparison directory ran (its ``compare.csv``'s first row)."""
+    with (compare / "compare.csv").open() as fh:
+        return next(csv.DictReader(fh))["task"]
+
+
+def ceiling_of(task: str) -> float | None:
+    """The kinematic ceiling (m) of the task's body, None for a body without one."""
+    body = load_task(task).body
+    return body.distance_limit if isinstance(body, PhysicsLegged) else None
+
+
 def compare_section(compare: Path, img: Path) -> list[str]:
     """A comparison directory's table, each method at growth's evaluations, and its plot."""
     table = compare / "compare.md"
     if not table.exists():
         return []
     text = "\n".join(line for line in table.read_text().strip().split("\n") if not line.startswith("# "))
-    lines = [f"### Peers on mujoco_trot (scripts/compare.py, {compare.name})", "", text.strip(), ""]
+    lines = [f"### Peers on {task_of(compare)} (scripts/compare.py, {compare.name})", "", text.strip(), ""]
     curves = compare / "compare_curves.csv"
     if curves.exists():
         lines += [
@@ -97,19 +111,22 @@ def main() -> None:
         block += [f"Median run (seed {med['seed']}, {med['best_fitness']:.3f} m):", "", *pics, ""]
     for compare in args.compare:
         block += compare_section(compare, args.img)
-    if len(args.compare) > 1:
-        names = ", ".join(c.name for c in args.compare)
+    tasks: dict[str, list[Path]] = {}
+    for compare in args.compare:
+        tasks.setdefault(task_of(compare), []).append(compare)
+    for task, compares in tasks.items():
+        names = ", ".join(c.name for c in compares)
         block += [
-            f"### All comparisons together ({names})",
+            f"### All comparisons on {task} together ({names})",
             "",
             "Each method and seed from the last comparison listed that ran it (a method rerun under a changed "
             "config replaces its earlier rows):",
             "",
-            *combined_table([c / "compare.csv" for c in args.compare]),
+            *combined_table([c / "compare.csv" for c in compares], ceiling_of(task)),
             "",
             "At equal evaluations, each method's best distance after as many evaluations as growth spent in that seed:",
             "",
-            *equal_evaluations([c / "compare_curves.csv" for c in args.compare]),
+            *equal_evaluations([c / "compare_curves.csv" for c in compares]),
             "",
         ]
     if args.bench is not None:

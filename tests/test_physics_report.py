@@ -90,3 +90,25 @@ def test_comparisons_run_apart_combine_with_a_rerun_method_replacing_its_rows(tm
     b = _csv(tmp_path / "b" / "curves.csv", curve, ["grow,0,60,0.9"])
     rows = equal_evaluations([a, b])
     assert rows[2] == "| 0 | 60 | 0.900 | 0.600 |"  # the peer's best within growth's 60 evaluations of b
+
+
+def test_each_run_shows_its_share_of_the_ceiling_and_a_rough_run_its_held_out_distances() -> None:
+    runs = []
+    for seed, best in ((0, 0.6), (1, 0.9)):
+        run = _summary(seed, best)
+        run["gait"] |= {"ceiling_m": 1.2, "distance_m": best / 2, "terrain_distances_m": [best / 4, best]}
+        runs.append(run)
+    text = "\n".join(run_table("mujoco_trot_rough", runs))
+    assert "| 0 | 0.600 | 0.120 | 50% | 0.300 (0.150-0.600) |" in text
+    assert "| 1 | 0.900 | 0.180 | 75% | 0.450 (0.225-0.900) |" in text
+    assert "Kinematic ceiling 1.200 m" in text and "median 0.375 m" in text
+
+
+def test_the_combined_table_gives_each_median_as_a_share_of_the_ceiling(tmp_path: Path) -> None:
+    from torchgrow.physics_report import combined_table
+
+    head = "task,method,seed,budget,evaluations,generations,best_fitness,max_fitness"
+    rows = [head, "t,grow,0,10,10,1,2.0,n/a", "t,grow,1,10,10,1,3.0,n/a", "t,cpg,0,10,10,1,1.0,n/a"]
+    (tmp_path / "compare.csv").write_text("\n".join(rows) + "\n")
+    text = "\n".join(combined_table([tmp_path / "compare.csv"], ceiling=5.0))
+    assert "| grow | 2 | 2.500 (2.000-3.000) | 50% |" in text and "| cpg | 1 | 1.000 (1.000-1.000) | 20% |" in text

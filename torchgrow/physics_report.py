@@ -45,8 +45,9 @@ def run_table(experiment: str, runs: list[dict]) -> list[str]:
     if not runs:
         return [f"### {experiment}", "", "No runs.", ""]
     staged = len(runs[0].get("stages", [])) > 1
-    head = "| seed | distance m | m/s | per module (m) |"
-    rule = "|---|---|---|---|"
+    held = "terrain_distances_m" in runs[0].get("gait", {})
+    head = "| seed | distance m | m/s | of ceiling |" + (" held-out m (range) |" if held else "") + " per module (m) |"
+    rule = "|---|---|---|---|" + ("---|" if held else "") + "---|"
     if staged:
         head += " per stage (m) |"
         rule += "---|"
@@ -55,7 +56,10 @@ def run_table(experiment: str, runs: list[dict]) -> list[str]:
     lines = [f"### {experiment}", "", head, rule]
     for r in runs:
         gait = r.get("gait", {})
-        row = f"| {r['seed']} | {_m(r['best_fitness'])} | {gait.get('speed_m_s', 0):.3f} | "
+        row = f"| {r['seed']} | {_m(r['best_fitness'])} | {gait.get('speed_m_s', 0):.3f} | {_share(r)} | "
+        if held:
+            d = gait["terrain_distances_m"]
+            row += f"{_m(gait['distance_m'])} ({_m(min(d))}-{_m(max(d))}) | "
         row += " -> ".join(_m(f) for f in r["module_fitness"]) + " |"
         if staged:
             row += " " + " -> ".join(_m(s["best_fitness"]) for s in r["stages"]) + " |"
@@ -70,9 +74,17 @@ def run_table(experiment: str, runs: list[dict]) -> list[str]:
     walls = [r["wall_s"] for r in runs]
     strides = sum(1 for r in runs if r.get("gait", {}).get("strides"))
     flips = sum(1 for r in runs if r.get("gait", {}).get("flipped"))
+    ceiling = runs[0].get("gait", {}).get("ceiling_m")
     lines += [
         "",
-        f"Median {_m(statistics.median(best))} m ({_m(min(best))}-{_m(max(best))}) over seeds "
+        (f"Kinematic ceiling {_m(ceiling)} m (Body.distance_limit). " if ceiling else "")
+        + (
+            f"Held out (mean over each run's {len(runs[0]['gait']['terrain_distances_m'])} terrains): median "
+            f"{_m(statistics.median(r['gait']['distance_m'] for r in runs))} m. "
+            if held
+            else ""
+        )
+        + f"Median {_m(statistics.median(best))} m ({_m(min(best))}-{_m(max(best))}) over seeds "
         f"{', '.join(str(r['seed']) for r in runs)}; {strides} of {len(runs)} best gaits stride, "
         f"{flips} flipped; wall time median {statistics.median(walls):.0f} s.",
     ]
@@ -88,6 +100,12 @@ def run_table(experiment: str, runs: list[dict]) -> list[str]:
                 f"({', '.join(f'{100 * g:+.0f}%' for g in gains)})."
             )
     return [*lines, ""]
+
+
+def _share(run: dict) -> str:
+    """A run's best distance as a share of its body's kinematic ceiling (``gait.ceiling_m``), or "-"."""
+    ceiling = run.get("gait", {}).get("ceiling_m")
+    return f"{100 * run['best_fitness'] / ceiling:.0f}%" if ceiling else "-"
 
 
 def _rows(paths: Path | list[Path]) -> dict[tuple[str, int], list[dict]]:
@@ -144,16 +162,18 @@ def equal_evaluations(curves_csv: Path | list[Path], reference: str = "grow") ->
     return lines
 
 
-def combined_table(compare_csvs: list[Path]) -> list[str]:
+def combined_table(compare_csvs: list[Path], ceiling: float | None = None) -> list[str]:
     """Every method's final best distance over all comparisons (``compare.csv``), median (range), seed by seed.
 
     A method and seed of a later comparison replace those of an earlier one
     (a method rerun under a changed config), so each method counts once a seed.
+    ``ceiling``: the body's kinematic ceiling (m), for a column of the median's share of it.
     """
     rows = _rows(compare_csvs)
     methods = sorted({m for m, _ in rows})
-    lines = ["| method | seeds | final best (m), median (range) | per seed | evaluations used, median |"]
-    lines.append("|---|---|---|---|---|")
+    share = " median of ceiling |" if ceiling else ""
+    lines = [f"| method | seeds | final best (m), median (range) |{share} per seed | evaluations used, median |"]
+    lines.append("|---|---|---|---|---|" + ("---|" if ceiling else ""))
     ranked = []
     for m in methods:
         runs = sorted((seed, r[0]) for (mm, seed), r in rows.items() if mm == m)
@@ -161,6 +181,8 @@ def combined_table(compare_csvs: list[Path]) -> list[str]:
         evals = [int(r["evaluations"]) for _, r in runs]
         per_seed = ", ".join(f"{seed}: {float(r['best_fitness']):.3f}" for seed, r in runs)
         span = f"{statistics.median(best):.3f} ({min(best):.3f}-{max(best):.3f})"
+        if ceiling:
+            span += f" | {100 * statistics.median(best) / ceiling:.0f}%"
         ranked.append(
             (statistics.median(best), f"| {m} | {len(runs)} | {span} | {per_seed} | {statistics.median(evals):,.0f} |")
         )
