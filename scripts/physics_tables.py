@@ -18,7 +18,7 @@ import statistics
 from pathlib import Path
 
 from torchgrow.baselines.task import load_task
-from torchgrow.bodies import PhysicsLegged, make_body
+from torchgrow.bodies import make_body
 from torchgrow.engine import simulate_network
 from torchgrow.io import load_network
 from torchgrow.neurons import FIRING_LEVEL
@@ -57,8 +57,7 @@ def task_of(compare: Path) -> str:
 
 def ceiling_of(task: str) -> float | None:
     """The kinematic ceiling (m) of the task's body, None for a body without one."""
-    body = load_task(task).body
-    return body.distance_limit if isinstance(body, PhysicsLegged) else None
+    return load_task(task).ceiling
 
 
 def compare_section(compare: Path, img: Path) -> list[str]:

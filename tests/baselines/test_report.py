@@ -76,9 +76,19 @@ def test_without_a_maximum_the_95_percent_columns_are_not_applicable_and_methods
     md = markdown(runs, task="mujoco_trot", description="d", descriptions={}, command="c", device="cpu", unit="m")
     assert "No known maximum fitness (m)" in md and "| final best (m) |" in md
     assert "None" not in md and "nan" not in md and "inf" not in md
+    ceiled = markdown(
+        runs, task="t", description="d", descriptions={}, command="c", device="cpu", unit="m", ceiling=2.5
+    )
+    assert "kinematic ceiling 2.500 m" in ceiled and "| % of ceiling |" in ceiled
+    assert "| 1.000 (0.750-1.250) | 40 (30-50) |" in ceiled  # the final best, then its share of the ceiling
     assert "best 1.25 (no known maximum)" in _line(runs[1]) and "95% n/a" in _line(runs[1])
     fig = comparison_figure(runs, unit="m")
     assert fig.axes[0].get_ylabel() == "best fitness so far (m)" and fig.axes[0].get_ylim()[0] < 0
+    plt.close(fig)
+    fig = comparison_figure(runs, unit="m", ceiling=2.0)
+    share = fig.axes[0].child_axes[0]  # the right-hand axis: distance as a share of the ceiling
+    assert share.get_ylabel() == "% of the kinematic ceiling"
+    assert share.get_ylim()[1] == pytest.approx(50 * fig.axes[0].get_ylim()[1])
     plt.close(fig)
 
 

@@ -31,11 +31,18 @@ def best_on_grid(curve: Sequence[tuple[int, float]], grid: np.ndarray) -> np.nda
 
 
 def comparison_figure(
-    results: Sequence[BaselineResult], *, title: str = "", points: int = 400, unit: str | None = None
+    results: Sequence[BaselineResult],
+    *,
+    title: str = "",
+    points: int = 400,
+    unit: str | None = None,
+    ceiling: float | None = None,
 ) -> Figure:
     """Median (line) and range (band) over seeds of best fitness against evaluations, per method.
 
     ``unit``: the fitness' unit for the y label, where it has one ("m" for a physics body).
+    ``ceiling``: a physics body's kinematic ceiling (``distance_limit``): a right-hand axis gives the
+    fitness as a share of it.
     """
     budget = max(r.budget for r in results)
     top = results[0].max_fitness
@@ -55,8 +62,11 @@ def comparison_figure(
     ax.set_xlim(0, budget)
     ax.set_xlabel("evaluations (simulated candidates)")
     ax.set_ylabel("best fitness so far" + (f" ({unit})" if unit else ""))
+    if ceiling:
+        share = ax.secondary_yaxis("right", functions=(lambda d: 100 * d / ceiling, lambda p: p * ceiling / 100))
+        share.set_ylabel("% of the kinematic ceiling")
     ax.set_title(title, fontsize=10)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.08 if ceiling else 1.01, 1.0), borderaxespad=0)
     fig.tight_layout()
     return fig

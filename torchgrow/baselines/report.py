@@ -147,8 +147,12 @@ def _has_max(runs: Sequence[BaselineResult]) -> bool:
     return all(r.has_max for r in runs)
 
 
-def summary_rows(results: Sequence[BaselineResult], descriptions: dict[str, str]) -> list[list[str]]:
+def summary_rows(
+    results: Sequence[BaselineResult], descriptions: dict[str, str], ceiling: float | None = None
+) -> list[list[str]]:
     """Per method: what it is, neurons, reached share, evaluations to 95%, final best, % of max, used, wall s.
+
+    ``ceiling``: a physics body's kinematic ceiling (m): its "% of max" column is then the share of it.
 
     Without a known maximum the reached share, evaluations to 95% and % of max are ``n/a``, the final best
     has three decimals (millimetres of a physics body's metres), and the rows are ranked by the median final
@@ -167,6 +171,8 @@ def summary_rows(results: Sequence[BaselineResult], descriptions: dict[str, str]
         else:
             reached = to_95 = of_max = NOT_APPLICABLE
             best = span([r.best_fitness for r in runs], "{:.3f}")
+            if ceiling:
+                of_max = span([100 * r.best_fitness / ceiling for r in runs], "{:.0f}")
         rows.append(
             [
                 method,
@@ -217,12 +223,14 @@ def markdown(
     cores: int | None = None,
     unit: str | None = None,
     reused: int = 0,
+    ceiling: float | None = None,
 ) -> str:
     """The comparison as a markdown page: the setting, then one row per method (median (range) over seeds).
 
     ``unit``: the fitness' unit where it has one ("m" for a physics body), shown with the final best.
     ``reused``: how many of the runs were taken from earlier comparisons (``extend=``); ``total_s`` is
-    then only the new runs' time, and the page says so.
+    then only the new runs' time, and the page says so.  ``ceiling``: a physics body's kinematic ceiling
+    (m), given as its own column, "% of ceiling".
     """
     first = results[0]
     seeds = sorted({r.seed for r in results})
@@ -235,12 +243,16 @@ def markdown(
             f"the maximum; `{NOT_REACHED}` = not reached within the budget (counted above every number)."
         )
     else:
-        top = f"No known maximum fitness{measure}"
+        top = f"No known maximum fitness{measure}" + (f"; kinematic ceiling {ceiling:.3f} m" if ceiling else "")
+        na = "`reached 95%` and `evaluations to 95%` are"
+        na = na if ceiling else "`reached 95%`, `evaluations to 95%` and `% of max` are"
         criterion = (
-            f"The body has no known maximum, so `reached 95%`, `evaluations to 95%` and `% of max` are "
+            f"The body has no known maximum, so {na} "
             f"`{NOT_APPLICABLE}`; the methods are ranked by their median final best fitness{measure}, best first."
         )
     header = [f"final best{measure}" if h == "final best" else h for h in SUMMARY_HEADER]
+    if ceiling and not has_max:
+        header = ["% of ceiling" if h == "% of max" else h for h in header]
     lines = [
         f"# Baselines on `{task}`",
         "",
@@ -255,6 +267,6 @@ def markdown(
         "| " + " | ".join(header) + " |",
         "|" + "---|" * len(header),
     ]
-    rows = summary_rows(results, descriptions)
+    rows = summary_rows(results, descriptions, ceiling if not has_max else None)
     lines += ["| " + " | ".join(c.replace("|", "\\|") for c in row) + " |" for row in rows]
     return "\n".join(lines) + "\n"

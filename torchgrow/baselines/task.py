@@ -74,6 +74,11 @@ class Task:
         return None if top is None else float(top)
 
     @property
+    def ceiling(self) -> float | None:
+        """The body's kinematic ceiling on its distance (m), None for a body without one (``distance_limit``)."""
+        return self.settings.body.describe().get("distance_limit_m")
+
+    @property
     def fitness_unit(self) -> str | None:
         """The unit of the body's fitness where it has one: "m" (metres forward) for a physics body."""
         return "m" if self.settings.body.describe().get("physics") else None

@@ -284,11 +284,12 @@ def write(p: Plan, results: list[BaselineResult], *, command: str, total_s: floa
             jobs=p.jobs,
             cores=os.cpu_count(),
             unit=p.task.fitness_unit,
+            ceiling=p.task.ceiling,
             reused=len(p.earlier),  # every run the plan took from extend= is one of the results
         ),
     )
     title = f"{p.task.name}: best fitness against evaluations, median and range over seeds {p.seeds}"
-    save_figure(comparison_figure(results, title=title, unit=p.task.fitness_unit), paths[3])
+    save_figure(comparison_figure(results, title=title, unit=p.task.fitness_unit, ceiling=p.task.ceiling), paths[3])
     return paths
 
 
