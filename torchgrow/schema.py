@@ -98,6 +98,7 @@ class PhysicsSchema:
     lift_pulse: int = 1
     lift_positions: int = 10
     slew: int = 1
+    hip_force: float = 5.0
     terrain: TerrainSchema = field(default_factory=lambda: TerrainSchema())  # rough ground (5.5), terrain.py
 
 

@@ -17,3 +17,4 @@ threads: 0
 lift_pulse: 1
 lift_positions: 10  # dof 2: the lift's own counter (5.4's "same motor mechanism"): 10 steps to a full lift
 slew: 1
+hip_force: 5.0

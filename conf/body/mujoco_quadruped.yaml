@@ -14,6 +14,7 @@ dof: 1
 steps: 500         # network steps per episode
 substeps: 5        # physics steps (0.002 s) per network step: 500 steps = 5 s
 slew: 1            # counter positions per step (1: the thesis; more: a faster hip, docs/physics.md "Headroom")
+hip_force: 5.0     # the hip servo's torque limit (N m): never reached at slew 1
 sensors: []        # any of hip, contact, tilt: fed to the network (closed loop)
 threads: 0         # mujoco.batch threads (0: one per CPU); results are the same at any count
 lift_pulse: 1      # dof 2: 1 lifts a leg on a fired output, 0 on a silent one

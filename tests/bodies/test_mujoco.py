@@ -144,6 +144,8 @@ def test_the_engine_scores_a_network_as_the_body_scores_its_commands():
         ({"name": "mujoco_quadruped", "positions": 1}, "positions=1"),
         ({"name": "mujoco_quadruped", "hip_range": 3.0}, "hip_range=3.0"),
         ({"name": "mujoco_quadruped", "substeps": 0}, "substeps=0"),
+        ({"name": "mujoco_quadruped", "hip_force": 0.0}, "hip_force=0.0"),
+        ({"name": "mujoco_quadruped", "slew": 0}, "slew=0"),
     ],
 )
 def test_bad_physics_settings_are_refused_by_name(body, message):

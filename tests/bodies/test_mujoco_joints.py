@@ -103,3 +103,15 @@ def test_the_slew_moves_the_counter_several_positions_a_step_and_is_checked():
     for bad in (0, 51, 1.5, True):
         with pytest.raises(ValueError, match="slew="):
             make_body("mujoco_quadruped", slew=bad)
+
+
+def test_at_the_headroom_setting_the_servo_not_the_counter_binds_a_scripted_trot():
+    """mujoco_trot_fast's body (slew 4, a 1 N m hip servo): the best scripted trot stays far under the ceiling.
+
+    Measured over half-periods 3-13: at most 2.49 m (half 8) of the 4.675 m ceiling, 53%; with the 5 N m
+    servo 3.68 m (79%), and at slew 1 the 25-step trot 103%.
+    """
+    body = make_body("mujoco_quadruped", threads=1, slew=4, hip_force=1.0)
+    moved = body.rollout(torch.cat([trot(500, half=h) for h in range(3, 14)], 1)).fitness
+    assert body.distance_limit == pytest.approx(4 * make_body("mujoco_quadruped").distance_limit)
+    assert 0.3 * body.distance_limit < float(moved.max()) < 0.6 * body.distance_limit

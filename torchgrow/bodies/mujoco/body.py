@@ -99,6 +99,7 @@ class PhysicsLegged(Body):
         lift_pulse: int = 1,
         lift_positions: int = 10,
         slew: int = 1,
+        hip_force: float = 5.0,
         terrain: dict[str, Any] | TerrainPlan | None = None,
     ) -> None:
         if not mujoco_available():
@@ -122,7 +123,9 @@ class PhysicsLegged(Body):
             raise ValueError(f"lift_positions={lift_positions!r}: expected an integer >= 1 (steps to a full lift)")
         if isinstance(slew, bool) or not isinstance(slew, int) or not 1 <= slew <= positions:
             raise ValueError(f"slew={slew!r}: expected an integer in [1, positions={positions}] (positions a step)")
-        self.lift_positions, self.slew = lift_positions, slew
+        if isinstance(hip_force, bool) or not 0.05 <= hip_force <= 20.0:
+            raise ValueError(f"hip_force={hip_force!r}: expected the hip servo's torque limit in [0.05, 20] N m")
+        self.lift_positions, self.slew, self.hip_force = lift_positions, slew, float(hip_force)
         unknown = [s for s in sensors if s not in SENSORS]
         if unknown or len(set(sensors)) != len(sensors):
             raise ValueError(f"sensors={list(sensors)}: expected distinct names from {', '.join(SENSORS)}")
@@ -130,7 +133,9 @@ class PhysicsLegged(Body):
         self.steps, self.substeps, self.threads, self.lift_pulse = steps, substeps, threads, int(lift_pulse)
         self.sensors = tuple(sensors)
         self.terrain = terrain if isinstance(terrain, TerrainPlan) else TerrainPlan(**dict(terrain or {}))
-        self.spec: ModelSpec = replace(self.spec_of(dof, self.hip_range), terrain=self.terrain)
+        self.spec: ModelSpec = replace(
+            self.spec_of(dof, self.hip_range), terrain=self.terrain, hip_force=self.hip_force
+        )
         self.terrains: tuple[int, ...] = self.terrain.holdout_seeds() if self.terrain.rough else ()
         self.episodes = len(self.terrains) or 1
         self.legs = tuple(leg.name for leg in self.spec.legs)
@@ -302,6 +307,7 @@ class PhysicsLegged(Body):
             "lift_pulse": self.lift_pulse,
             "lift_positions": self.lift_positions,
             "slew": self.slew,
+            "hip_force": self.hip_force,
             "substeps": self.substeps,
             "seconds_per_step": self.seconds_per_step,
             "sensors": list(self.sensors),
@@ -324,6 +330,7 @@ class PhysicsLegged(Body):
             "lift_pulse": self.lift_pulse,
             "lift_positions": self.lift_positions,
             "slew": self.slew,
+            "hip_force": self.hip_force,
             "terrain": dict(vars(self.terrain)),
         }
 
