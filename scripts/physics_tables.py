@@ -93,11 +93,14 @@ def main() -> None:
     args = ap.parse_args()
     args.img.mkdir(parents=True, exist_ok=True)
     block: list[str] = []
+    missing = [name for name in EXPERIMENTS if not load_runs(args.runs, name)]
+    if missing:
+        block += [f"Not grown on this physics (no runs in {args.runs.name}/): {', '.join(missing)}.", ""]
     for name in EXPERIMENTS:
         runs = load_runs(args.runs, name)
-        block += run_table(name, runs)
         if not runs:
             continue
+        block += run_table(name, runs)
         med = _median_run(runs)
         pics = []
         shutil.copyfile(Path(med["run_dir"]) / "legs.png", args.img / f"{name}_legs.png")

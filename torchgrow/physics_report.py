@@ -14,7 +14,11 @@ import json
 import statistics
 from pathlib import Path
 
-BLOCKS = {"physics": "scripts/physics_tables.py", "strides": "scripts/results.py --block strides"}
+BLOCKS = {
+    "physics": "scripts/physics_tables.py",
+    "physics-v1": "scripts/physics_tables.py at commit 225d6a1, on the soft physics before real joints",
+    "strides": "scripts/results.py --block strides",
+}
 """The generated blocks a page may hold, by name, and the script that writes each."""
 
 
