@@ -16,7 +16,7 @@ servo instead let a body scoot 3.4 m in 5 s on vibration alone (its hips
 shuffling at the back of their range).  Outputs are ordered as on
 ``LeggedBody``: the hips of the legs in order, then their lifts.
 
-One network step is ``substeps`` physics steps of ``model.TIMESTEP`` (0.01 s by
+One network step is ``substeps`` physics steps of ``model.TIMESTEP`` (5 x 2 ms = 0.01 s by
 default: a 500-step episode is 5 s, a full sweep of the 50-position hip 0.5 s).
 The whole population is one ``mujoco.batch.Batch``: every candidate its own
 simulation, stepped in native threads, bit-identical at any thread count.
@@ -28,8 +28,13 @@ networks are self-oscillating), feed the network through the ordinary sensor
 wiring:
 
 * ``hip``: each hip's measured angle over its range, in [-1, 1];
-* ``contact``: each foot on the ground, +1, or off it, -1;
-* ``tilt``: the torso's pitch and roll (sines of the angles).
+* ``contact``: each foot's touch sensor: +1 while anything pushes on it, else -1;
+* ``tilt``: the torso's pitch and roll against gravity (sines of the angles).
+
+``slew`` is how many positions a counter moves a step (1, the thesis);
+``hip_force`` the hip servo's torque limit; ``terrain`` the ground (flat by
+default, else seeded rough ground: ``terrain.py``, ``vary``).  ``speed_limit``
+and ``distance_limit`` are the kinematic ceiling (docs/physics.md).
 
 Fitness: the torso's forward displacement (metres, along x) over the episode.
 A body whose torso tilts more than 60 degrees from upright has flipped: it stops
