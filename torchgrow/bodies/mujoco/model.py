@@ -31,7 +31,8 @@ inertia): without it the light legs on stiff servos chatter, and a body holding
 still crept forward by vibration.  The passive knee has none (no motor, no
 gearbox).  Contacts and the knee's stop are stiff (solref 0.004 s on a 2 ms
 step): a foot sinks under 2 mm, the knee stays on its stop.  Each foot has a
-touch sensor.  ``terrain`` adds rough ground (``terrain.py``).  Angles are radians.  The geometry and masses are torchgrow's own (no model was
+touch sensor.  ``terrain`` adds rough ground (``terrain.py``).  Angles are
+radians.  The geometry and masses are torchgrow's own (no model was
 adapted), dimensioned so that a 500-step episode of 0.01 s steps costs a few
 milliseconds of MuJoCo per candidate.
 """
