@@ -79,3 +79,16 @@ def test_bad_terrain_settings_are_refused_by_name(terrain, message):
     }
     with pytest.raises(ConfigError, match=message):
         validate(cfg)
+
+
+def test_a_drawn_body_rebuilds_from_its_settings_on_the_same_terrains():
+    """An evaluator's actor rebuilds the body from ``settings()``: a drawn copy's terrains travel with it."""
+    body = make_body("mujoco_quadruped", threads=1, terrain=ROUGH)
+    assert "terrains" not in body.settings()  # the held-out body: what a network file records
+    drawn = body.vary(torch.Generator().manual_seed(5))
+    rebuilt = make_body("mujoco_quadruped", **drawn.settings())
+    assert rebuilt.terrains == drawn.terrains and rebuilt.episodes == 3
+    fire = trot(100, half=25)
+    assert torch.equal(rebuilt.rollout(fire).fitness, drawn.rollout(fire).fitness)
+    with pytest.raises(ValueError, match="terrains="):
+        make_body("mujoco_quadruped", terrains=[1, 2])

@@ -106,6 +106,7 @@ class PhysicsLegged(Body):
         slew: int = 1,
         hip_force: float = 5.0,
         terrain: dict[str, Any] | TerrainPlan | None = None,
+        terrains: list[int] | tuple[int, ...] | None = None,
     ) -> None:
         if not mujoco_available():
             raise ValueError(NEEDS)
@@ -142,6 +143,10 @@ class PhysicsLegged(Body):
             self.spec_of(dof, self.hip_range), terrain=self.terrain, hip_force=self.hip_force
         )
         self.terrains: tuple[int, ...] = self.terrain.holdout_seeds() if self.terrain.rough else ()
+        if terrains is not None:  # a drawn copy rebuilt elsewhere (an evaluator's actor): its terrains
+            if not self.terrain.rough or not terrains:
+                raise ValueError(f"terrains={list(terrains)}: only a body on rough ground stands on given terrains")
+            self.terrains = tuple(int(t) for t in terrains)
         self.episodes = len(self.terrains) or 1
         self.legs = tuple(leg.name for leg in self.spec.legs)
         n = len(self.legs)
@@ -337,7 +342,11 @@ class PhysicsLegged(Body):
             "slew": self.slew,
             "hip_force": self.hip_force,
             "terrain": dict(vars(self.terrain)),
+            **({"terrains": list(self.terrains)} if self.terrains != self._held_out() else {}),
         }
+
+    def _held_out(self) -> tuple[int, ...]:
+        return self.terrain.holdout_seeds() if self.terrain.rough else ()
 
 
 class MujocoQuadruped(PhysicsLegged):
