@@ -1,53 +1,75 @@
-"""``cpg``: an open-loop sinusoidal CPG per leg, searched by CMA-ES, driving the same pulse actuator (thesis 6.5).
+"""``cpg``: an open-loop CPG as legged robotics builds it, searched by IPOP-CMA-ES, on the pulse actuator (thesis 6.5).
 
 The thesis measures growth against fixed networks evolved whole (6.5: McMinn's
-fully recurrent CPGs).  Every peer in ``METHODS`` so far is a neural network;
+fully recurrent CPGs).  Every other peer in ``METHODS`` is a neural network;
 this one is the peer from outside the thesis, the standard baseline of legged
-robotics: one sinusoidal oscillator per leg, open loop, with its frequency,
-amplitude and phase searched by CMA-ES.  It asks what growth buys over simply
-tuning a clock.
+robotics: one clock for the whole body, each leg a phase-shifted copy of one
+waveform around its own centre, open loop, its genes searched by CMA-ES.  It
+asks what growth buys over simply tuning a clock.
 
-**Parameterisation.**  Per leg i, with t = step x ``body.seconds_per_step``
-(seconds; a step-counting body has no clock, so a step there counts as
-``STEP_SECONDS`` = 0.01 s, the physics bodies' default):
+**Parameterisation.**  With t = step x ``body.seconds_per_step`` (seconds; a
+step-counting body has no clock, so a step there counts as ``STEP_SECONDS`` =
+0.01 s, the physics bodies' default), one shared period ``T`` and per leg i a
+phase ``phi_i``, the leg's angle is ``theta_i(t) = 2 pi t / T + phi_i`` and its
+hip target on the actuator's positions 0..N is
 
-* hip target ``target_i(t) = N/2 + A_i N/2 sin(2 pi f_i t + phi_i)`` on the
-  actuator's positions 0..N, with amplitude ``A_i`` in [0, 1], frequency
-  ``f_i`` in ``FREQUENCY`` = [0.2, 4] Hz and phase ``phi_i`` in [0, 2 pi);
-* with 2 DOF (``n_actuators`` = 2 x legs) one more gene per leg, the lift
-  offset ``psi_i`` in [0, 2 pi): the leg is lifted while
-  ``cos(2 pi f_i t + phi_i + psi_i) < 0``, a square wave of half duty at the
-  leg's frequency.  ``psi_i = 0`` lifts it exactly while its target swings
-  forward (the sinusoid's derivative < 0); the offset lets the search allow
-  for the counter lagging a target faster than one position a step.  The lift
-  output fires on a lifted step with ``lift_pulse`` 1, on a lowered one with 0.
+    ``target_i(t) = clip(c_i + a_i w(theta_i(t)), 0, N)``,
+    ``w(theta) = tanh(beta sin theta) / tanh(beta)``,
 
-Vector layout (``genes``): ``[A_0..A_{L-1}, f_0.., phi_0.., psi_0..]``, 3 L
-genes (4 L with lifts).
+a waveform from a sine (``beta`` -> 0) to a square wave (``beta`` large), the
+same shape for every leg.  The genes and their bounds (N positions, the
+counter moving ``slew`` positions a step, ``dt`` seconds a step):
+
+* ``period`` T in ``PERIOD_STEPS`` x N / slew steps = [N / (2 slew), 4 N / slew]
+  x dt seconds, log-scaled: [0.25, 2] s for the 50-position hip at slew 1.
+  A full sweep of the range takes N / slew steps (0.5 s), so the shortest
+  period lets the counter swing a quarter of its range there and back, the
+  longest two full swings;
+* ``sharpness`` beta in ``SHARPNESS`` = [0.1, 30], log-scaled: 0.1 is a sine
+  within 0.2%, 30 a square wave whose edges take 1/30 of a radian;
+* per leg the phase ``phi_i`` in [0, 2 pi) (unbounded in z, taken mod a turn),
+  the centre ``c_i`` in [0, N] and the amplitude ``a_i`` in [0, N/2];
+* with 2 DOF (``n_actuators`` = 2 x legs) one more gene, the lift offset
+  ``psi`` in [0, 2 pi), shared by the legs: leg i is lifted while
+  ``cos(theta_i + psi) < 0``, a square wave of half duty tied to its hip's
+  phase.  ``psi = 0`` lifts a leg exactly while its target swings forward
+  (``w`` falling).  One offset, not one a leg: the swing-stance rule is the
+  same for every leg (each leg's phase already places its lift), and the lag
+  of the counter behind its target that the offset allows for depends on the
+  shared period, shape and slew.  The lift output fires on a lifted step with
+  ``lift_pulse`` 1, on a lowered one with 0.
+
+Vector layout (``genes``): ``[T, beta, phi_0..phi_{L-1}, c_0.., a_0.., (psi)]``,
+2 + 3 L genes (14 for a quadruped, 15 with lifts).  The family holds the tests'
+scripted diagonal trot exactly (``T`` = 0.5 s, square, diagonal pairs half a
+turn apart, the counter swinging in the front half [0, 25]).
 
 **The actuator.**  The CPG drives the thesis' pulse actuator (5.4), not the
-servo directly: each step a hip's output fires (the counter moves back one
-position) when the counter is below the target, else it stays silent (the
-counter moves forward one); the counter starts at 0 and is clipped to 0..N,
-exactly as the body moves it.  ``follow`` simulates the counter for the whole
+servo directly: each step a hip's output fires (the counter moves back
+``slew`` positions) when the counter is below the target, else it stays silent
+(the counter moves forward ``slew``); the counter starts at 0 and is clipped to
+0..N, exactly as the body moves it.  ``slew`` is read as
+``int(body.describe().get("slew", 1))``: a body that names no slew moves its
+counter one position a step.  ``follow`` simulates the counter for the whole
 population at once (a loop over the steps only), and ``body.rollout(fire)``
 scores the commands, open loop.  A body's sensors are not heard (the CPG is
 open loop by definition; a stepwise body still plays the commands through its
 episode).
 
 **Search.**  CMA-ES (the ``cma`` package) in normalised coordinates ``z``:
-amplitude and frequency map linearly from [0, 1] (cma's ``bounds``, handled
-by its ``BoundTransform``); the phases are unbounded, z mod 1 of a turn.  The
-start point is uniform in [0, 1] per gene, the step size ``SIGMA0`` = 0.3.
-Each CMA generation is one batch of the ``Recorder``.  When cma's own criteria
-stop a run (it converged or stalled) before the budget is spent it restarts
-from a new random point with twice the population (IPOP-CMA-ES, Auger and
-Hansen 2005), starting from cma's default population 4 + 3 ln(genes) (11 for
-a 1-DOF quadruped); the last restart takes what is left of the budget if the
-doubled population no longer fits.  **Seeding**: every start point and cma
-``seed`` option is drawn from a ``numpy`` Generator seeded with the run's
-seed (cma seeds are >= 1: it reads 0 as "seed from the clock"); cma's use of
-numpy's global generator is saved and restored around the run.
+period and sharpness map log-linearly, centre and amplitude linearly from
+[0, 1] (cma's ``bounds``, handled by its ``BoundTransform``); the phases and
+the lift offset are unbounded, z mod 1 of a turn.  The start point is uniform
+in [0, 1] per gene, the step size ``SIGMA0`` = 0.3.  Each CMA generation is one
+batch of the ``Recorder``.  When cma's own criteria stop a run (it converged
+or stalled) before the budget is spent it restarts from a new random point
+with twice the population (IPOP-CMA-ES, Auger and Hansen 2005), starting from
+cma's default population 4 + 3 ln(genes) (11 for a 1-DOF quadruped); the last
+restart takes what is left of the budget if the doubled population no longer
+fits.  **Seeding**: every start point and cma ``seed`` option is drawn from a
+``numpy`` Generator seeded with the run's seed (cma seeds are >= 1: it reads 0
+as "seed from the clock"); cma's use of numpy's global generator is saved and
+restored around the run.
 """
 
 from __future__ import annotations
@@ -66,17 +88,19 @@ from torchgrow.baselines.task import Task
 from torchgrow.bodies.base import Body
 from torchgrow.engine import FitnessError
 
-FREQUENCY = (0.2, 4.0)
-"""The oscillators' frequency range in Hz."""
+PERIOD_STEPS = (0.5, 4.0)
+"""The shared period's range in full sweeps of the actuator (N / slew steps each)."""
+SHARPNESS = (0.1, 30.0)
+"""The waveform's sharpness beta: 0.1 a sine, 30 a square wave."""
 STEP_SECONDS = 0.01
 """Seconds per step of a body without a clock (the step-counting legs): the physics bodies' default."""
 SIGMA0 = 0.3
-"""Initial step size in z units (the amplitude and frequency ranges are [0, 1] in z)."""
+"""Initial step size in z units (every bounded gene's range is [0, 1] in z)."""
 
 
 @dataclass(frozen=True)
 class Layout:
-    """What the CPG needs of a body: legs, actuator positions, lifts, clock and steps."""
+    """What the CPG needs of a body: legs, actuator positions and slew, lifts, clock and steps."""
 
     legs: int
     positions: int
@@ -84,16 +108,23 @@ class Layout:
     lift_pulse: int
     seconds_per_step: float
     steps: int
+    slew: int = 1
 
     @property
     def genes(self) -> int:
-        """Genes per candidate: amplitude, frequency, phase per leg, plus a lift offset per leg with lifts."""
-        return self.legs * (4 if self.lifts else 3)
+        """Genes per candidate: period, sharpness, per leg phase, centre, amplitude; one lift offset with lifts."""
+        return 2 + 3 * self.legs + (1 if self.lifts else 0)
 
     @property
     def popsize(self) -> int:
         """cma's default population for the genes: 4 + 3 ln(genes)."""
         return 4 + int(3 * math.log(self.genes))
+
+    @property
+    def period(self) -> tuple[float, float]:
+        """The shared period's bounds in seconds: ``PERIOD_STEPS`` full sweeps of N / slew steps."""
+        sweep = self.positions / self.slew * self.seconds_per_step
+        return PERIOD_STEPS[0] * sweep, PERIOD_STEPS[1] * sweep
 
 
 def unsupported(body: Body) -> str | None:
@@ -111,11 +142,17 @@ def unsupported(body: Body) -> str | None:
 
 
 def layout(body: Body) -> Layout:
-    """The CPG's layout for ``body``; ValueError naming the ``cpg`` method if it cannot drive it."""
+    """The CPG's layout for ``body``; ValueError naming the ``cpg`` method if it cannot drive it.
+
+    The slew (positions the counter moves a step) is ``body.describe()["slew"]``, 1 where a body names none.
+    """
     why = unsupported(body)
     if why:
         raise ValueError(f"method 'cpg': {why}")
     legs = len(body.legs)
+    slew = int(body.describe().get("slew", 1))
+    if slew < 1:
+        raise ValueError(f"method 'cpg': body {body.name!r} has slew {slew}: expected >= 1 position a step")
     return Layout(
         legs=legs,
         positions=int(body.full_range() or 0),
@@ -123,14 +160,15 @@ def layout(body: Body) -> Layout:
         lift_pulse=int(body.lift_pulse),
         seconds_per_step=float(body.seconds_per_step or STEP_SECONDS),
         steps=body.steps,
+        slew=slew,
     )
 
 
-def follow(target: torch.Tensor, positions: int) -> tuple[torch.Tensor, torch.Tensor]:
+def follow(target: torch.Tensor, positions: int, slew: int = 1) -> tuple[torch.Tensor, torch.Tensor]:
     """The pulse actuator chasing ``target`` (T, P, L): ``(fire, counter)``, both (T, P, L).
 
-    Each step the output fires (counter + 1, back) when the counter is below the target, else not
-    (counter - 1, forward); the counter starts at 0 and is clipped to 0..``positions`` (5.4).
+    Each step the output fires (counter + ``slew``, back) when the counter is below the target, else not
+    (counter - ``slew``, forward); the counter starts at 0 and is clipped to 0..``positions`` (5.4).
     ``counter[k]`` is its position after step k.  A loop over the steps; whole-population tensors in it.
     """
     steps = target.shape[0]
@@ -139,42 +177,59 @@ def follow(target: torch.Tensor, positions: int) -> tuple[torch.Tensor, torch.Te
     c = torch.zeros(target.shape[1:], dtype=target.dtype, device=target.device)
     for k in range(steps):
         torch.lt(c, target[k], out=fire[k])
-        c = (c + (fire[k].to(c.dtype) * 2 - 1)).clamp_(0, positions)
+        c = (c + (fire[k].to(c.dtype) * 2 - 1) * slew).clamp_(0, positions)
         counter[k] = c
     return fire, counter
+
+
+def waveform(theta: torch.Tensor, sharpness: torch.Tensor) -> torch.Tensor:
+    """``tanh(beta sin theta) / tanh(beta)``: a sine for small ``sharpness`` beta, a square wave for large."""
+    return torch.tanh(sharpness * torch.sin(theta)) / torch.tanh(sharpness)
 
 
 def cpg_fire(params: torch.Tensor, lay: Layout) -> torch.Tensor:
     """The commands (T, P, n_actuators) bool of P CPGs with ``params`` (P, genes) in their own units."""
     n = lay.legs
     p = params.to(torch.float64)
-    amplitude, frequency, phase = p[:, :n], p[:, n : 2 * n], p[:, 2 * n : 3 * n]
+    period, sharpness = p[:, 0:1], p[:, 1:2]
+    phase, centre, amplitude = p[:, 2 : 2 + n], p[:, 2 + n : 2 + 2 * n], p[:, 2 + 2 * n : 2 + 3 * n]
     t = torch.arange(lay.steps, dtype=torch.float64, device=p.device).view(-1, 1, 1) * lay.seconds_per_step
-    angle = 2 * math.pi * frequency * t + phase  # (T, P, L)
-    half = lay.positions / 2
-    fire, _ = follow(half + amplitude * half * torch.sin(angle), lay.positions)
+    theta = 2 * math.pi * t / period + phase  # (T, P, L)
+    target = (centre + amplitude * waveform(theta, sharpness)).clamp(0, lay.positions)
+    fire, _ = follow(target, lay.positions, lay.slew)
     if not lay.lifts:
         return fire
-    lifted = torch.cos(angle + p[:, 3 * n : 4 * n]) < 0
+    lifted = torch.cos(theta + p[:, 2 + 3 * n :]) < 0
     return torch.cat([fire, lifted if lay.lift_pulse == 1 else ~lifted], dim=2)
 
 
+def _log_range(z: np.ndarray, bounds: tuple[float, float]) -> np.ndarray:
+    """``z`` in [0, 1] (clipped) onto ``bounds`` log-linearly."""
+    lo, hi = bounds
+    return lo * (hi / lo) ** np.clip(z, 0.0, 1.0)
+
+
 def decode(z: np.ndarray, lay: Layout) -> torch.Tensor:
-    """CMA-ES coordinates (P, genes) -> parameters (P, genes): amplitude, Hz, radians (float64)."""
-    n = lay.legs
+    """CMA-ES coordinates (P, genes) -> parameters (P, genes): seconds, beta, radians, positions (float64)."""
+    n, half_turn = lay.legs, 2 * math.pi
     z = np.asarray(z, dtype=np.float64)
-    lo, hi = FREQUENCY
     params = np.empty_like(z)
-    params[:, :n] = np.clip(z[:, :n], 0.0, 1.0)
-    params[:, n : 2 * n] = lo + (hi - lo) * np.clip(z[:, n : 2 * n], 0.0, 1.0)
-    params[:, 2 * n :] = 2 * math.pi * np.mod(z[:, 2 * n :], 1.0)
+    params[:, 0] = _log_range(z[:, 0], lay.period)
+    params[:, 1] = _log_range(z[:, 1], SHARPNESS)
+    params[:, 2 : 2 + n] = half_turn * np.mod(z[:, 2 : 2 + n], 1.0)
+    params[:, 2 + n : 2 + 2 * n] = lay.positions * np.clip(z[:, 2 + n : 2 + 2 * n], 0.0, 1.0)
+    params[:, 2 + 2 * n : 2 + 3 * n] = lay.positions / 2 * np.clip(z[:, 2 + 2 * n : 2 + 3 * n], 0.0, 1.0)
+    params[:, 2 + 3 * n :] = half_turn * np.mod(z[:, 2 + 3 * n :], 1.0)
     return torch.from_numpy(params)
 
 
 def bounds(lay: Layout) -> list[list[float | None]]:
-    """cma's ``bounds`` in z units: [0, 1] for amplitude and frequency, none for the phases."""
-    free = [None] * (lay.genes - 2 * lay.legs)
-    return [[0.0] * (2 * lay.legs) + free, [1.0] * (2 * lay.legs) + free]
+    """cma's ``bounds`` in z units: [0, 1] for period, sharpness, centres and amplitudes, none for the angles."""
+    n = lay.legs
+    box: list[float | None] = [0.0, 0.0] + [None] * n + [0.0] * (2 * n)
+    top: list[float | None] = [1.0, 1.0] + [None] * n + [1.0] * (2 * n)
+    free: list[float | None] = [None] * (lay.genes - len(box))
+    return [box + free, top + free]
 
 
 def evaluate_cpg(params: torch.Tensor, lay: Layout, body: Body, *, device: torch.device | str = "cpu") -> torch.Tensor:
@@ -187,11 +242,17 @@ def evaluate_cpg(params: torch.Tensor, lay: Layout, body: Body, *, device: torch
     return fitness
 
 
-def _named(params: torch.Tensor, lay: Layout) -> dict[str, list[float]]:
+def _named(params: torch.Tensor, lay: Layout) -> dict[str, Any]:
     n, v = lay.legs, [round(float(x), 4) for x in params]
-    named = {"amplitude": v[:n], "frequency_hz": v[n : 2 * n], "phase": v[2 * n : 3 * n]}
+    named: dict[str, Any] = {
+        "period_s": v[0],
+        "sharpness": v[1],
+        "phase": v[2 : 2 + n],
+        "centre": v[2 + n : 2 + 2 * n],
+        "amplitude": v[2 + 2 * n : 2 + 3 * n],
+    }
     if lay.lifts:
-        named["lift_offset"] = v[3 * n :]
+        named["lift_offset"] = v[2 + 3 * n]
     return named
 
 
@@ -243,7 +304,7 @@ def run_cpg(
     sigma0: float = SIGMA0,
     method: str = "cpg",
 ) -> BaselineResult:
-    """Search an open-loop sinusoidal CPG per leg for ``task`` by IPOP-CMA-ES within ``budget`` evaluations."""
+    """Search an open-loop CPG (one period, per-leg phase, centre, amplitude) by IPOP-CMA-ES within ``budget``."""
     import cma
 
     t0 = time.perf_counter()
@@ -273,6 +334,8 @@ def run_cpg(
         extra={
             "oscillators": lay.legs,
             "genes": lay.genes,
+            "slew": lay.slew,
+            "period_bounds_s": [round(x, 4) for x in lay.period],
             "popsizes": pops,
             "restarts": len(pops) - 1,
             "stops": stops,
