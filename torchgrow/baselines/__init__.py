@@ -17,9 +17,9 @@ and returns a ``BaselineResult``:
   nodes, run through an adapter on the same batched engine (``neat_adapter.py``);
 * ``neat_sadm``: the same NEAT search with SADM neurons as nodes (``neat_units.py``);
 * ``cpg``: the peer from outside the thesis, the standard baseline of legged
-  robotics: an open-loop sinusoidal oscillator per leg (frequency, amplitude,
-  phase) searched by CMA-ES, driving the same pulse actuator (``cpg.py``);
-  legged bodies only.
+  robotics: an open-loop CPG (one shared period and waveform from sine to
+  square; per leg a phase, centre and amplitude) searched by IPOP-CMA-ES,
+  driving the same pulse actuator (``cpg.py``); legged bodies only.
 
 A method that cannot run on a task says why (``Method.unsupported``), before
 anything runs.  Every method scores through the batched engine's ``simulate``
@@ -111,7 +111,7 @@ METHODS: dict[str, Method] = {
         ),
         Method(
             "cpg",
-            "open-loop sinusoidal CPG per leg, CMA-ES (IPOP)",
+            "open-loop CPG, one period, per-leg phase/centre/amplitude, IPOP-CMA-ES",
             run_cpg,
             lambda task: cpg_layout(task.body).popsize,
             needs="cma",
