@@ -21,7 +21,8 @@ checkpoint:
   keep: 3        # checkpoints kept (older ones are pruned)
 
 growth:
-  module_sizes: [2, 2, 3]   # neurons per module, in order (Fig. 6-10's 2:2:3)
+  module_sizes: null        # neurons per module, in order; null: Fig. 6-10's 2:2:3 with each module that drives
+                            # actuators widened to one neuron per actuator (biped 2:2:3, quadruped 4:2:3, hexapod 6:2:3)
   max_modules: null         # null: as many as module_sizes lists (10 if it is empty)
   default_size: 2           # size of modules past the end of module_sizes
   generations: 50           # generations per module at most (6.5)

@@ -107,8 +107,8 @@ def test_a_single_number_starts_every_neuron_there():
 @pytest.mark.parametrize(
     "override,message",
     [
-        ("es.typo=1", "Key 'typo' not in 'ESSchema'"),
-        ("body.wings=3", "Key 'wings' not in 'LeggedSchema'"),
+        ("es.typo=1", "es.typo=1: unknown key 'es.typo'; es accepts: crossover_p, lam, mu,"),
+        ("body.wings=3", "body.wings=3: unknown key 'body.wings'; body accepts: actuator,"),
         ("seed=abc", "Value 'abc' of type 'str' could not be converted to Integer"),
         ("growth.module_sizes=[2,x]", "could not be converted to Integer"),
         ("checkpoint.every=-1", "checkpoint.every=-1: must be >= 0"),
@@ -130,19 +130,18 @@ def test_schema_errors_from_the_command_line(override, message, tmp_path):
             "es.mu=2",
             "es.lam=2",
             "quiet=true",
-            f"hydra.run.dir={tmp_path}",
+            f"hydra.run.dir={tmp_path / 'run'}",
         ],
         capture_output=True,
         text=True,
-        timeout=120,
         cwd=root,
     )
     if message is None:
         assert proc.returncode == 0, proc.stderr
         return
-    assert proc.returncode != 0
-    assert message in proc.stderr and "Traceback" not in proc.stderr
-    assert not (tmp_path / "summary.json").exists()
+    assert proc.returncode == 2
+    assert message in proc.stderr and len(proc.stderr.splitlines()) == 1  # one line: no traceback, no Hydra advice
+    assert not (tmp_path / "run").exists()  # refused before Hydra creates the run directory
 
 
 def test_checkpoint_group_values_are_checked():

@@ -15,7 +15,7 @@ whose message names the key, the value and what is allowed.  The groups are
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 from pathlib import Path
 from typing import Any
 
@@ -28,7 +28,7 @@ from torchgrow.evaluator.check import evaluator_plan
 from torchgrow.evaluator.plan import EvaluatorPlan
 from torchgrow.neurons import NEURONS, NeuronModel
 from torchgrow.placement import PLACEMENTS, Placement
-from torchgrow.plan import CheckpointPlan, GrowthPlan
+from torchgrow.plan import BASE_PLAN, CheckpointPlan, GrowthPlan
 from torchgrow.settings import Settings, Stage
 
 __all__ = ["ConfigError", "Settings", "Stage", "validate"]
@@ -127,10 +127,13 @@ def _es(data: dict[str, Any]) -> MuPlusLambda:
 
 
 def _growth(data: dict[str, Any]) -> GrowthPlan:
+    """The ``growth`` group; ``module_sizes`` null (or unset) is ``GrowthPlan``'s default plan, widened to the body
+    by ``_fit_plan``."""
     allowed = {f.name for f in fields(GrowthPlan)}
     _unknown("growth", data, allowed)
     d = _defaults(GrowthPlan)
-    sizes = data.get("module_sizes", list(d["module_sizes"]))
+    sizes = data.get("module_sizes")
+    sizes = list(BASE_PLAN) if sizes is None else sizes
     if not isinstance(sizes, list):
         raise ConfigError(f"growth.module_sizes={sizes!r}: expected a list of module sizes, e.g. [2, 2, 3]")
     for i, s in enumerate(sizes):
@@ -168,7 +171,7 @@ def _stages(cfg: DictConfig | dict, run: _RunDefaults) -> tuple[Stage, ...]:
     raw = cfg.get("stages")
     if raw is None:
         body, growth = _body(dict(run.body)), _growth(dict(run.growth))
-        _check_plan("growth", growth, Placement(run.placement), body, body.n_actuators)
+        growth = _fit_plan("growth", growth, _auto(run.growth), Placement(run.placement), body, body.n_actuators)
         return (Stage("main", body, Placement(run.placement), growth, run.es, run.ranges),)
     entries = OmegaConf.to_container(raw, resolve=True) if not isinstance(raw, list) else raw
     if not isinstance(entries, list) or not entries:
@@ -185,7 +188,8 @@ def _stage_parts(where: str, name: str, entry: dict[str, Any], run: _RunDefaults
     base = run.body if own.get("name", run.body.get("name")) == run.body.get("name") else {}
     try:
         body = _body({**base, **own})  # a stage naming another body starts from that body's defaults
-        growth = _growth({**run.growth, **(entry.get("growth") or {})})
+        merged = {**run.growth, **(entry.get("growth") or {})}
+        growth = _growth(merged)
         isolated = _bool("isolated", entry.get("isolated", False))
         copies = _int("copies", entry.get("copies", 1), low=1)
         ranges = run.ranges
@@ -199,7 +203,12 @@ def _stage_parts(where: str, name: str, entry: dict[str, Any], run: _RunDefaults
         es = _es({**run.es_cfg, **own_es}) if own_es else run.es
     except ConfigError as err:
         raise ConfigError(f"{where} ({name}): {err}") from None
-    return body, growth, isolated, copies, ranges, es
+    return body, (growth, _auto(merged)), isolated, copies, ranges, es
+
+
+def _auto(growth: dict[str, Any]) -> bool:
+    """Whether the ``growth`` group leaves the module sizes to the body (``module_sizes`` null or unset)."""
+    return growth.get("module_sizes") is None
 
 
 def _stage(k: int, entry: Any, run: _RunDefaults, before: Stage | None) -> Stage:
@@ -209,7 +218,7 @@ def _stage(k: int, entry: Any, run: _RunDefaults, before: Stage | None) -> Stage
         raise ConfigError(f"{where}={entry!r}: expected a mapping with name, body, placement, growth")
     _unknown(where, entry, {"name", "body", "placement", "growth", "isolated", "source", "copies", "neuron", "es"})
     name = entry.get("name", f"stage{k + 1}")
-    body, growth, isolated, copies, ranges, es = _stage_parts(where, name, entry, run)
+    body, (growth, auto), isolated, copies, ranges, es = _stage_parts(where, name, entry, run)
     source = entry.get("source")
     if source is not None:
         if not isinstance(source, str) or not Path(source).is_file():
@@ -231,8 +240,23 @@ def _stage(k: int, entry: Any, run: _RunDefaults, before: Stage | None) -> Stage
         new = 0
     else:  # a fresh network drives every actuator; a carried one (or its copies, 7.4) adds the rest
         new = body.n_actuators - (0 if fresh or before is None else copies * before.body.n_actuators)
-    _check_plan(f"{where}.growth", growth, Placement(pl), body, new)
+    growth = _fit_plan(f"{where}.growth", growth, auto, Placement(pl), body, new)
     return Stage(str(name), body, Placement(pl), growth, es, ranges, isolated, source, copies)
+
+
+def _fit_plan(where: str, plan: GrowthPlan, auto: bool, placement: Placement, body: Body, new: int) -> GrowthPlan:
+    """The stage's plan, checked (``_check_plan``); with ``auto`` (``module_sizes: null``) first widened to the
+    body: every module that drives actuators gets at least one neuron per actuator (2:2:3 stays 2:2:3 on the
+    biped, becomes 4:2:3 on the quadruped and 6:2:3 on the hexapod)."""
+    if auto:
+        sizes, default = list(plan.module_sizes), plan.default_size
+        if placement.outputs_from_new:
+            sizes, default = [max(s, body.n_actuators) for s in sizes], max(default, body.n_actuators)
+        if new > 0 and sizes:
+            sizes[0] = max(sizes[0], new)
+        plan = replace(plan, module_sizes=tuple(sizes), default_size=default)
+    _check_plan(where, plan, placement, body, new)
+    return plan
 
 
 def _check_plan(where: str, plan: GrowthPlan, placement: Placement, body: Body, new: int) -> None:

@@ -9,10 +9,21 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+BASE_PLAN = (2, 2, 3)
+"""Fig. 6-10's 2:2:3: the plan of ``module_sizes: null``, before ``torchgrow.config`` widens it to the body."""
+
 
 @dataclass(frozen=True)
 class GrowthPlan:
     """The module plan and stopping rules of the growth loop (thesis 5.6, 6.5).
+
+    ``module_sizes``: neurons per module, in order; None (the default) is
+    ``BASE_PLAN`` with every module that drives actuators widened to one neuron
+    per actuator (``torchgrow.config`` resolves it: 2:2:3 on the biped, 4:2:3 on
+    the quadruped).  ``generations``: generations per *attempt* after its first
+    population, which counts as one more (so an attempt spans up to
+    ``generations + 1`` and a module with ``restarts`` up to
+    ``(restarts + 1) * (generations + 1)``, its records' ``generations``).
 
     ``full_sensors``: the first module of a network hears every sensor through
     connections that are always present, only their weights evolve (8.2).
@@ -31,7 +42,7 @@ class GrowthPlan:
     to a deconstrained body's new actuators (7.3); later modules place as usual.
     """
 
-    module_sizes: tuple[int, ...] = (2, 2, 3)
+    module_sizes: tuple[int, ...] | None = None
     max_modules: int | None = None
     default_size: int = 2
     generations: int = 50
@@ -44,14 +55,20 @@ class GrowthPlan:
 
     def size_of(self, index: int) -> int:
         """Neurons in module ``index`` (0-based): the planned size, else ``default_size``."""
-        return self.module_sizes[index] if index < len(self.module_sizes) else self.default_size
+        sizes = self.planned
+        return sizes[index] if index < len(sizes) else self.default_size
+
+    @property
+    def planned(self) -> tuple[int, ...]:
+        """The listed module sizes (``BASE_PLAN`` while ``module_sizes`` is None, i.e. not yet fitted)."""
+        return BASE_PLAN if self.module_sizes is None else self.module_sizes
 
     @property
     def n_modules(self) -> int:
         """How many modules the plan allows at most."""
         if self.max_modules is not None:
             return self.max_modules
-        return len(self.module_sizes) or 10
+        return len(self.planned) or 10
 
 
 @dataclass(frozen=True)

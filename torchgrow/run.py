@@ -29,6 +29,8 @@ from torchgrow.io import network_to_json
 from torchgrow.network import ModularNetwork
 from torchgrow.neurons import FIRING_LEVEL
 from torchgrow.progress import Progress, gait_line, max_text, of_max
+from torchgrow.resources import memory_problem
+from torchgrow.writable import unwritable
 
 
 def _legs(settings: Settings, network: ModularNetwork, title: str):
@@ -40,8 +42,10 @@ class Film:
     """Filmstrips of a physics body's best candidate after each module and at the end (run dir, TensorBoard).
 
     ``film/module_<k>.png`` and ``.gif`` after module k, ``film.png`` and
-    ``film.gif`` for the final network; a body without a scene, or a machine
-    without OpenGL, gets its one-line reason printed once and no files.
+    ``film.gif`` for the final network.  A body without a scene (``has_scene``:
+    the step-counting legs, with or without sensors) gets neither files nor a
+    line; a machine without OpenGL gets its one-line reason printed once and no
+    files (no empty ``film/``).
     """
 
     def __init__(self, run_dir: Path, *, enabled: bool, out: TextIO, quiet: bool) -> None:
@@ -50,13 +54,16 @@ class Film:
 
     def shoot(self, body: Any, network: ModularNetwork, sim: Any, name: str, title: str) -> Path | None:
         """Render the simulated network's episode as ``<name>.png``/``.gif``; the PNG's path, or None."""
-        if not self.enabled or not body.stepwise or self.reason is not None:
+        if not self.enabled or not body.has_scene or self.reason is not None:
             return None
         fire = sim.outputs[:, 0][:, list(network.outputs)] > FIRING_LEVEL
         png = self.run_dir / f"{name}.png"
+        made = not png.parent.exists()
         png.parent.mkdir(parents=True, exist_ok=True)
         reason = body.film(fire, png, png.with_suffix(".gif"), title=title)
         if reason is not None:
+            if made and not any(png.parent.iterdir()):
+                png.parent.rmdir()
             self.reason = reason
             if not self.quiet:
                 print(f"no filmstrip: {reason}", file=self.out, flush=True)
@@ -95,26 +102,48 @@ class _Opened:
     checkpoint: Checkpoint | None
 
 
+def accept(cfg: DictConfig | dict) -> Settings:
+    """A new run's settings: its config validated and its plan's memory checked (``ConfigError`` if not)."""
+    settings = validate(cfg)
+    problem = memory_problem(settings)
+    if problem is not None:
+        raise ConfigError(problem)
+    return settings
+
+
+def resumable(where: Path) -> tuple[Checkpoint, Settings]:
+    """The newest checkpoint of the killed run in ``where`` and its settings, once it is known to be resumable and
+    writable (``ConfigError`` or ``CheckpointError`` if not)."""
+    if (where / "summary.json").exists():
+        raise ConfigError(f"resume={where}: that run is complete (summary.json exists); nothing to resume")
+    checkpoint = load_latest(where)
+    settings = validate(checkpoint.config)
+    tb = where / "tb"
+    for path in (where, where / "checkpoints", tb, *sorted(tb.glob("events.out.tfevents.*"))):
+        why = unwritable(path) if path.exists() else None
+        if why is not None:
+            raise ConfigError(f"resume={where}: cannot continue the run there: {why}")
+    return checkpoint, settings
+
+
 def _open(cfg: DictConfig | dict, run_dir: str | Path | None) -> _Opened:
     """Validate a new run (its directory fresh) or load a killed one's checkpoint (``resume=``); nothing is written
-    before every check has passed but Hydra's record of an accepted new run (``.hydra/``)."""
+    before every check has passed but Hydra's record of an accepted new run (``.hydra/``).
+
+    The command line's overrides of a resumed run are checked before Hydra starts
+    (``torchgrow.cli.preflight``): only those that leave its config as it was pass.
+    """
     resume = cfg.get("resume") if hasattr(cfg, "get") else None
     if resume:
         where = Path(str(resume))
-        if (where / "summary.json").exists():
-            raise ConfigError(f"resume={resume}: that run is complete (summary.json exists); nothing to resume")
-        changed = [o for o in _task_overrides() if not o.startswith(("resume=", "hydra.", "hydra/"))]
-        if changed:
-            raise ConfigError(
-                f"resume={resume} continues the run with the config it was started with; these overrides "
-                f"cannot change it: {' '.join(changed)} (start a new run to change them)"
-            )
-        checkpoint = load_latest(where)
-        settings = validate(checkpoint.config)
+        checkpoint, settings = resumable(where)
         rewind_events(where / "tb", checkpoint.events)
         return _Opened(settings, where, checkpoint.config, checkpoint)
-    settings = validate(cfg)
+    settings = accept(cfg)
     where = Path(run_dir) if run_dir is not None else _hydra_dir()
+    why = unwritable(where)
+    if why is not None:
+        raise ConfigError(f"run directory {where}: cannot write the run there: {why}")
     where.mkdir(parents=True, exist_ok=True)
     if not run_dir_is_fresh(where):
         raise ConfigError(f"run directory {where} already holds a run's results; choose a new one")
@@ -327,12 +356,6 @@ def _hydra_config() -> Any:
         return HydraConfig.get()
     except (ImportError, ValueError):
         return None
-
-
-def _task_overrides() -> list[str]:
-    """The command line's config overrides of this Hydra run (none outside Hydra)."""
-    hydra_cfg = _hydra_config()
-    return [] if hydra_cfg is None else list(hydra_cfg.overrides.task)
 
 
 def _hydra_dir() -> Path:

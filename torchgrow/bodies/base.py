@@ -136,6 +136,11 @@ class Body(ABC):
         """
         return f"body {self.name!r} has no physics scene to render"
 
+    @property
+    def has_scene(self) -> bool:
+        """Whether the body can render a filmstrip: it overrides ``film`` (the physics bodies do)."""
+        return type(self).film is not Body.film
+
     def report(self, positions: torch.Tensor, extras: dict[str, torch.Tensor]) -> dict[str, Any]:
         """Measurements of one candidate's episode for its summary (``positions`` (T, J)); none by default."""
         return {}

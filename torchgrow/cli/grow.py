@@ -1,7 +1,10 @@
 """``torchgrow-grow`` / ``python scripts/grow.py``: grow a controller from the Hydra config.
 
-Config errors and bad network files are reported in one line (no traceback)
-with exit status 2.
+Every refusal -- Hydra's composition errors, a bad value, a plan that cannot fit
+in memory, a directory that cannot be written or holds a run, a sweep launcher
+that cannot start, a bad network file or checkpoint -- is reported in one line
+(no traceback) with exit status 2, before Hydra creates any directory
+(``torchgrow.cli.preflight``).
 """
 
 from __future__ import annotations
@@ -13,6 +16,7 @@ import hydra
 from omegaconf import DictConfig
 
 from torchgrow.checkpoint import CheckpointError
+from torchgrow.cli import preflight
 from torchgrow.config import ConfigError
 from torchgrow.io import NetworkFileError
 from torchgrow.run import RunError, grow
@@ -21,14 +25,23 @@ CONF_DIR = str(Path(__file__).resolve().parents[2] / "conf")
 """The project's Hydra config tree (``conf/`` beside the package, as in a checkout or editable install)."""
 
 
+REFUSALS = (ConfigError, NetworkFileError, CheckpointError)
+"""What stops a run before any work: reported in one line, exit status 2."""
+
+
+def refuse(err: Exception) -> None:
+    """Print ``err`` as one line on stderr and exit with status 2."""
+    print(f"error: {' '.join(str(err).split())}", file=sys.stderr)
+    sys.exit(2)
+
+
 @hydra.main(version_base=None, config_path=CONF_DIR, config_name="config")
 def main(cfg: DictConfig) -> None:
     """Run ``torchgrow.grow`` on the composed config (thesis 5.6)."""
     try:
         grow(cfg)
-    except (ConfigError, NetworkFileError, CheckpointError) as err:
-        print(f"error: {err}", file=sys.stderr)
-        sys.exit(2)
+    except REFUSALS as err:
+        refuse(err)
     except RunError as err:
         print(f"error: {err}", file=sys.stderr)
         sys.exit(1)
@@ -49,8 +62,13 @@ def resume_arguments(argv: list[str]) -> list[str]:
 
 
 def run() -> None:
-    """Console entry point: ``main`` with the resume arguments applied."""
-    sys.argv = [sys.argv[0], *resume_arguments(sys.argv[1:])]
+    """Console entry point: the command line checked (``preflight``), then ``main`` with the resume arguments."""
+    argv = resume_arguments(sys.argv[1:])
+    try:
+        preflight.check(argv, CONF_DIR)
+    except REFUSALS as err:
+        refuse(err)
+    sys.argv = [sys.argv[0], *argv]
     main()
 
 

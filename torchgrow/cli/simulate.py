@@ -172,7 +172,7 @@ def run(argv: list[str] | None = None, *, stream: TextIO | None = None) -> int:
         print(gait_line(gait), file=out)
     for name, fig in figures.items():
         print(f"{name}: {save_figure(fig, targets[name])}", file=out)
-    if body.stepwise and not args.no_film:  # a physics body: its filmstrip and GIF, rendered again
+    if body.has_scene and not args.no_film:  # a physics body: its filmstrip and GIF, rendered again
         png = targets["legs"].with_name(targets["legs"].name.replace("_legs", "_film")) if "legs" in targets else None
         png = free_path(png or args.network_file.with_name(f"{args.network_file.stem}_film.png"))
         fire = sim.outputs[:, 0][:, list(network.outputs)] > FIRING_LEVEL
