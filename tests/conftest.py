@@ -13,6 +13,10 @@ from torchgrow.growth import GrowthState, Hooks, grow_network
 
 torch.set_num_threads(min(2, torch.get_num_threads()))
 
+HANG_GUARD_S = 3600
+"""A subprocess's time limit in the tests: a guard against a hang, never a speed check (a loaded 2-core machine
+runs a tiny-budget whole run in well under it)."""
+
 
 def tiny_config(**over) -> dict:
     """A composed config with a tiny budget (a few generations of a small population)."""

@@ -7,9 +7,14 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
+from tests.conftest import HANG_GUARD_S
 from torchgrow.bodies import make_body
 from torchgrow.engine import simulate_network
 from torchgrow.io import load_network
+
+pytestmark = pytest.mark.integration
 
 ROOT = Path(__file__).resolve().parents[1]
 TINY = ["es.mu=10", "es.lam=30", "growth.generations=2", "growth.module_sizes=[2,2]"]
@@ -21,7 +26,7 @@ def _grow(*args: str) -> subprocess.CompletedProcess:
         capture_output=True,
         text=True,
         cwd=ROOT,
-        timeout=300,
+        timeout=HANG_GUARD_S,
     )
 
 

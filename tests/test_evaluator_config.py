@@ -14,7 +14,7 @@ import torch
 import yaml
 from omegaconf import OmegaConf
 
-from tests.conftest import tiny_config
+from tests.conftest import HANG_GUARD_S, tiny_config
 from torchgrow.config import ConfigError, validate
 from torchgrow.evaluator import EvaluatorPlan
 from torchgrow.evaluator.check import NEEDS_RAY
@@ -44,7 +44,7 @@ def test_no_evaluator_given_is_local_and_the_yaml_files_state_the_dataclass_defa
 
 def test_importing_torchgrow_does_not_import_ray():
     code = "import sys, torchgrow, torchgrow.evaluator, torchgrow.growth; print('ray' in sys.modules)"
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, timeout=120)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, timeout=HANG_GUARD_S)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "False"
 

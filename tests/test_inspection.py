@@ -18,6 +18,7 @@ from pathlib import Path
 import pytest
 import torch
 
+from tests.conftest import HANG_GUARD_S
 from tests.golden.thesis_network import TABLE_1, TABLE_2, thesis_network
 from torchgrow.cli.inspect import run
 from torchgrow.inspection import connection_table, connections, module_of, module_table, parameter_table, to_dot
@@ -46,7 +47,7 @@ def test_inspect_script_output_matches_the_golden_text(network_file):
         [sys.executable, str(ROOT / "scripts" / "inspect.py"), str(network_file)],
         capture_output=True,
         text=True,
-        timeout=120,
+        timeout=HANG_GUARD_S,
     )
     assert proc.returncode == 0, proc.stderr
     if os.environ.get("TORCHGROW_UPDATE_GOLDEN"):

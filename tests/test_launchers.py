@@ -10,6 +10,10 @@ from pathlib import Path
 
 import pytest
 
+from tests.conftest import HANG_GUARD_S
+
+pytestmark = pytest.mark.integration
+
 ROOT = Path(__file__).resolve().parents[1]
 TINY = ["growth.generations=1", "es.mu=2", "es.lam=4", "quiet=true", "seed=0,1"]
 
@@ -28,7 +32,7 @@ def _sweep(launcher: str, sweep_dir: Path, *extra: str) -> subprocess.CompletedP
         capture_output=True,
         text=True,
         cwd=ROOT,
-        timeout=400,
+        timeout=HANG_GUARD_S,
     )
 
 

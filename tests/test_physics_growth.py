@@ -13,7 +13,7 @@ from hydra import compose, initialize_config_dir
 
 pytest.importorskip("mujoco")
 
-from tests.conftest import grow_and_resume  # noqa: E402
+from tests.conftest import HANG_GUARD_S, grow_and_resume  # noqa: E402
 from torchgrow.config import validate  # noqa: E402
 from torchgrow.growth import Hooks, grow_network  # noqa: E402
 from torchgrow.io import network_to_json  # noqa: E402
@@ -98,7 +98,7 @@ def test_cli_physics_run_writes_gait_and_filmstrips_or_says_why_not(tmp_path):
         capture_output=True,
         text=True,
         cwd=ROOT,
-        timeout=300,
+        timeout=HANG_GUARD_S,
     )
     assert proc.returncode == 0, proc.stderr
     assert "no known maximum" in proc.stdout and " m with " in proc.stdout and "gait: " in proc.stdout
@@ -117,7 +117,7 @@ def test_cli_physics_run_writes_gait_and_filmstrips_or_says_why_not(tmp_path):
         capture_output=True,
         text=True,
         cwd=ROOT,
-        timeout=300,
+        timeout=HANG_GUARD_S,
     )
     assert sim.returncode == 0, sim.stderr
     assert f"fitness: {summary['best_fitness']:g} m" in sim.stdout and "gait: " in sim.stdout
@@ -153,15 +153,22 @@ def test_a_killed_physics_run_resumed_gives_the_same_bytes(tmp_path):
     grow_py = [sys.executable, str(ROOT / "scripts" / "grow.py")]
     whole, killed = tmp_path / "whole", tmp_path / "killed"
     proc = subprocess.run(
-        [*grow_py, *args, f"hydra.run.dir={whole}"], capture_output=True, text=True, cwd=ROOT, timeout=300
+        [*grow_py, *args, f"hydra.run.dir={whole}"], capture_output=True, text=True, cwd=ROOT, timeout=HANG_GUARD_S
     )
     assert proc.returncode == 0, proc.stderr
     env = {**os.environ, "TORCHGROW_FAULT": "checkpoint:4"}
     proc = subprocess.run(
-        [*grow_py, *args, f"hydra.run.dir={killed}"], capture_output=True, text=True, cwd=ROOT, timeout=300, env=env
+        [*grow_py, *args, f"hydra.run.dir={killed}"],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=HANG_GUARD_S,
+        env=env,
     )
     assert proc.returncode == -signal.SIGKILL
-    proc = subprocess.run([*grow_py, f"resume={killed}"], capture_output=True, text=True, cwd=ROOT, timeout=300)
+    proc = subprocess.run(
+        [*grow_py, f"resume={killed}"], capture_output=True, text=True, cwd=ROOT, timeout=HANG_GUARD_S
+    )
     assert proc.returncode == 0, proc.stderr
     assert (killed / "network.json").read_bytes() == (whole / "network.json").read_bytes()
     drop = {"wall_s"}

@@ -18,6 +18,10 @@ from pathlib import Path
 
 import pytest
 
+from tests.conftest import HANG_GUARD_S
+
+pytestmark = pytest.mark.integration
+
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = [
     "es.mu=10",
@@ -49,12 +53,18 @@ def _scalars(run: Path) -> dict[str, list[tuple[int, float]]]:
     return {tag: [(e.step, e.value) for e in acc.Scalars(tag)] for tag in acc.Tags()["scalars"]}
 
 
+def wait_for_a_checkpoint(proc: subprocess.Popen, run: Path) -> None:
+    """Wait, however long a loaded machine takes, until the run has written a checkpoint (or has ended)."""
+    while not list((run / "checkpoints").glob("ckpt-*.pt")) and proc.poll() is None:
+        time.sleep(0.02)
+
+
 def _resume_until_done(run: Path) -> int:
     tries = 0
     while not (run / "summary.json").exists():
         tries += 1
         assert tries < 10, "resume does not finish"
-        proc = subprocess.run(_cmd(f"resume={run}"), capture_output=True, text=True, cwd=ROOT, timeout=300)
+        proc = subprocess.run(_cmd(f"resume={run}"), capture_output=True, text=True, cwd=ROOT, timeout=HANG_GUARD_S)
         assert proc.returncode == 0, proc.stderr
     return tries
 
@@ -62,7 +72,9 @@ def _resume_until_done(run: Path) -> int:
 @pytest.fixture(scope="module")
 def baseline(tmp_path_factory) -> Path:
     run = tmp_path_factory.mktemp("baseline") / "run"
-    proc = subprocess.run(_cmd(*CONFIG, f"hydra.run.dir={run}"), capture_output=True, text=True, cwd=ROOT, timeout=300)
+    proc = subprocess.run(
+        _cmd(*CONFIG, f"hydra.run.dir={run}"), capture_output=True, text=True, cwd=ROOT, timeout=HANG_GUARD_S
+    )
     assert proc.returncode == 0, proc.stderr
     return run
 
@@ -84,12 +96,12 @@ def test_kill_during_a_checkpoint_write_then_resume(baseline, tmp_path, n):
     run = tmp_path / "run"
     env = {**os.environ, "TORCHGROW_FAULT": f"checkpoint:{n}"}
     proc = subprocess.run(
-        _cmd(*CONFIG, f"hydra.run.dir={run}"), capture_output=True, text=True, cwd=ROOT, timeout=300, env=env
+        _cmd(*CONFIG, f"hydra.run.dir={run}"), capture_output=True, text=True, cwd=ROOT, timeout=HANG_GUARD_S, env=env
     )
     assert proc.returncode == -signal.SIGKILL
     assert list((run / "checkpoints").glob(".ckpt-*.tmp")), "the kill left a half-written temporary file"
     if n == 1:  # killed while writing the very first checkpoint: nothing to resume, said plainly
-        proc = subprocess.run(_cmd(f"resume={run}"), capture_output=True, text=True, cwd=ROOT, timeout=300)
+        proc = subprocess.run(_cmd(f"resume={run}"), capture_output=True, text=True, cwd=ROOT, timeout=HANG_GUARD_S)
         assert proc.returncode == 2 and "no checkpoint to resume from" in proc.stderr
         return
     _resume_until_done(run)
@@ -103,9 +115,7 @@ def test_sigkill_at_random_moments_then_resume(baseline, tmp_path):
         proc = subprocess.Popen(
             _cmd(*CONFIG, f"hydra.run.dir={run}"), cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL
         )
-        deadline = time.time() + 120
-        while not list((run / "checkpoints").glob("ckpt-*.pt")) and time.time() < deadline:
-            time.sleep(0.02)
+        wait_for_a_checkpoint(proc, run)
         time.sleep(rng.uniform(0.0, 1.5))
         proc.send_signal(signal.SIGKILL)
         proc.wait()
@@ -115,13 +125,13 @@ def test_sigkill_at_random_moments_then_resume(baseline, tmp_path):
 
 def test_a_finished_run_is_not_resumed_and_stays_untouched(baseline):
     before = (baseline / "summary.json").read_bytes()
-    proc = subprocess.run(_cmd(f"resume={baseline}"), capture_output=True, text=True, cwd=ROOT, timeout=300)
+    proc = subprocess.run(_cmd(f"resume={baseline}"), capture_output=True, text=True, cwd=ROOT, timeout=HANG_GUARD_S)
     assert proc.returncode == 2 and "is complete" in proc.stderr
     assert (baseline / "summary.json").read_bytes() == before
 
 
 def test_resume_of_a_directory_without_checkpoints_says_so(tmp_path):
-    proc = subprocess.run(_cmd(f"resume={tmp_path}"), capture_output=True, text=True, cwd=ROOT, timeout=300)
+    proc = subprocess.run(_cmd(f"resume={tmp_path}"), capture_output=True, text=True, cwd=ROOT, timeout=HANG_GUARD_S)
     assert proc.returncode == 2 and "no checkpoint to resume from" in proc.stderr and "Traceback" not in proc.stderr
 
 
@@ -129,14 +139,42 @@ def test_resume_with_overrides_is_refused_naming_them_and_the_run_is_untouched(t
     run = tmp_path / "run"
     quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
     proc = subprocess.Popen(_cmd(*CONFIG, f"hydra.run.dir={run}"), cwd=ROOT, **quiet)
-    deadline = time.time() + 120
-    while not list((run / "checkpoints").glob("ckpt-*.pt")) and time.time() < deadline:
-        time.sleep(0.02)
+    wait_for_a_checkpoint(proc, run)
     proc.send_signal(signal.SIGKILL)
     proc.wait()
     before = {p: p.read_bytes() for p in sorted(run.rglob("*")) if p.is_file()}
     cmd = _cmd(f"resume={run}", "growth.module_sizes=[4,3,3]", "seed=7")
-    refused = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, timeout=300)
+    refused = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, timeout=HANG_GUARD_S)
     assert refused.returncode == 2 and "Traceback" not in refused.stderr
     assert "these overrides cannot change it: growth.module_sizes=[4,3,3] seed=7" in refused.stderr
+    assert {p: p.read_bytes() for p in sorted(run.rglob("*")) if p.is_file()} == before
+
+
+def _killed_after_a_checkpoint(run: Path) -> None:
+    quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
+    proc = subprocess.Popen(_cmd(*CONFIG, f"hydra.run.dir={run}"), cwd=ROOT, **quiet)
+    wait_for_a_checkpoint(proc, run)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+
+
+def test_resume_with_the_command_the_run_started_with_continues_it(baseline, tmp_path):
+    run = tmp_path / "run"
+    _killed_after_a_checkpoint(run)
+    assert not (run / "summary.json").exists()
+    proc = subprocess.run(
+        _cmd(*CONFIG, f"resume={run}"), capture_output=True, text=True, cwd=ROOT, timeout=HANG_GUARD_S
+    )
+    assert proc.returncode == 0, proc.stderr
+    _same_as_baseline(run, baseline)
+
+
+def test_resume_refuses_only_the_override_that_differs_by_name(tmp_path):
+    run = tmp_path / "run"
+    _killed_after_a_checkpoint(run)
+    before = {p: p.read_bytes() for p in sorted(run.rglob("*")) if p.is_file()}
+    cmd = _cmd(*CONFIG, "seed=7", f"resume={run}")
+    refused = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, timeout=HANG_GUARD_S)
+    assert refused.returncode == 2 and len(refused.stderr.splitlines()) == 1
+    assert "these overrides cannot change it: seed=7 (" in refused.stderr  # CONFIG's own overrides are not named
     assert {p: p.read_bytes() for p in sorted(run.rglob("*")) if p.is_file()} == before

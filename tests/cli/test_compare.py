@@ -11,6 +11,7 @@ from pathlib import Path
 import matplotlib.image as mpimg
 import pytest
 
+from tests.conftest import HANG_GUARD_S
 from torchgrow.baselines import DEFAULT_METHODS, METHODS, load_task
 from torchgrow.cli import compare as compare_cli
 from torchgrow.cli.compare import OUTPUTS, plan, run, worker_overrides
@@ -24,7 +25,7 @@ def _script(*argv: str) -> subprocess.CompletedProcess:
         cwd=ROOT,
         capture_output=True,
         text=True,
-        timeout=240,
+        timeout=HANG_GUARD_S,
     )
 
 

@@ -15,6 +15,7 @@ from subprocess import PIPE
 import pytest
 import yaml
 
+from tests.conftest import HANG_GUARD_S
 from torchgrow.cli.sweep_summary import OUTPUTS, run
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -40,7 +41,7 @@ def sweep(tmp_path_factory) -> Path:
     ]
     with subprocess.Popen(args, cwd=ROOT, stdout=PIPE, stderr=PIPE, text=True, start_new_session=True) as proc:
         try:
-            stdout, stderr = proc.communicate(timeout=240)
+            stdout, stderr = proc.communicate(timeout=HANG_GUARD_S)
         except subprocess.TimeoutExpired:
             os.killpg(proc.pid, signal.SIGKILL)  # the launcher and its joblib workers
             stdout, stderr = proc.communicate()
