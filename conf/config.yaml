@@ -25,7 +25,8 @@ growth:
                             # actuators widened to one neuron per actuator (biped 2:2:3, quadruped 4:2:3, hexapod 6:2:3)
   max_modules: null         # null: as many as module_sizes lists (10 if it is empty)
   default_size: 2           # size of modules past the end of module_sizes
-  generations: 50           # generations per module at most (6.5)
+  generations: 50           # generations per attempt at most, after its first population (6.5): without restarts
+                            # a module spans up to generations + 1, with them (restarts + 1) x (generations + 1)
   patience: 2               # stop after this many modules in a row bring no gain
   module_patience: null     # stop a module after this many generations without gain
   restarts: 0               # start a stalled module's ES afresh this many more times (keeps the best)
