@@ -30,6 +30,7 @@ from omegaconf.errors import OmegaConfBaseException
 
 from torchgrow.cli.hydra_errors import one_line, unparsable
 from torchgrow.config import ConfigError
+from torchgrow.run import accept, resumable, run_dir_is_fresh
 from torchgrow.writable import unwritable
 
 MULTIRUN = ("-m", "--multirun")
@@ -38,7 +39,8 @@ HYDRA_OWN = ("hydra.", "hydra/")
 
 
 @contextmanager
-def _hydra(conf_dir: str) -> Iterator[None]:
+def composing(conf_dir: str) -> Iterator[None]:
+    """Hydra initialised on ``conf_dir`` for ``compose_job`` (cleared after, so Hydra's app starts afresh)."""
     GlobalHydra.instance().clear()
     try:
         with initialize_config_dir(config_dir=conf_dir, version_base=None, job_name="grow"):
@@ -79,13 +81,6 @@ def _explain(err: Exception, overrides: list[str], k: int) -> str:
             keys = sorted(k for k in node.keys() if k != "hydra")
             line += f"; {parent or 'the config'} accepts: {', '.join(keys)}"
     return line
-
-
-@contextmanager
-def composing(conf_dir: str) -> Iterator[None]:
-    """Hydra initialised on ``conf_dir`` for ``compose_job`` (cleared after)."""
-    with _hydra(conf_dir):
-        yield
 
 
 def split(argv: list[str]) -> tuple[bool, list[str], bool]:
@@ -131,8 +126,6 @@ def plain(cfg: DictConfig) -> dict[str, Any]:
 
 def check_directory(where: Path, key: str) -> None:
     """Refuse a run directory that cannot be written or already holds a run."""
-    from torchgrow.run import run_dir_is_fresh
-
     why = unwritable(where)
     if why is not None:
         raise ConfigError(f"{key}={where}: cannot write the run there: {why}; choose a directory you can write")
@@ -155,8 +148,6 @@ def check_launcher(cfg: DictConfig, overrides: list[str]) -> None:
 
 def check_job(cfg: DictConfig, overrides: list[str]) -> None:
     """One job's config: its resume or its validation, memory and directory (not the sweep's)."""
-    from torchgrow.run import accept, resumable
-
     resume = cfg.get("resume")
     if resume:
         checkpoint, _ = resumable(Path(str(resume)))
