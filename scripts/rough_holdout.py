@@ -41,7 +41,7 @@ def flat_stage(run: Path) -> tuple[object, dict]:
     """The run's network cut to its first stage's modules, hearing the sensors that stage had."""
     net, data = load_network(run / "network.json")
     summary = json.loads((run / "summary.json").read_text())
-    k = len(summary["stages"][0]["module_sizes"])
+    k = len(net.growth_modules) - sum(len(st["module_sizes"]) for st in summary["stages"][1:])  # a loaded stage too
     cut = network_to_dict(net)
     cut["modules"] = cut["modules"][:k]
     cut["n_sensors"] = max(m["n_sensors"] for m in cut["modules"])

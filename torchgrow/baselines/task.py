@@ -49,8 +49,8 @@ TASKS: dict[str, str] = {
     "(the stride rule, beyond the thesis)",
     "mujoco_trot": "MuJoCo quadruped, 1-DOF hips on the 50-position pulse actuator, SADM, metres forward in 5 s "
     "(physics, beyond the thesis)",
-    "mujoco_trot_fast": "MuJoCo quadruped as mujoco_trot, the hip counter moving 4 positions a step (body.slew 4): "
-    "headroom under the kinematic ceiling (physics, beyond the thesis)",
+    "mujoco_trot_fast": "MuJoCo quadruped as mujoco_trot, the hip counter moving 4 positions a step on a 1 N m servo "
+    "(body.slew 4, body.hip_force 1): headroom under the kinematic ceiling (physics, beyond the thesis)",
 }
 """Task name (an experiment config) -> what it is."""
 
