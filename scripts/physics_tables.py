@@ -95,7 +95,7 @@ def main() -> None:
     block: list[str] = []
     missing = [name for name in EXPERIMENTS if not load_runs(args.runs, name)]
     if missing:
-        block += [f"Not grown on this physics (no runs in {args.runs.name}/): {', '.join(missing)}.", ""]
+        block += [f"No `grow.py` runs on this physics (in {args.runs.name}/) of: {', '.join(missing)}.", ""]
     for name in EXPERIMENTS:
         runs = load_runs(args.runs, name)
         if not runs:

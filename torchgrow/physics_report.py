@@ -92,7 +92,7 @@ def run_table(experiment: str, runs: list[dict]) -> list[str]:
         f"{', '.join(str(r['seed']) for r in runs)}; {strides} of {len(runs)} best gaits stride, "
         f"{flips} flipped; wall time median {statistics.median(walls):.0f} s.",
     ]
-    if staged:
+    if staged and not held:  # a rough stage's fitness is on other ground than the flat stage's: no gain to read
         gains = [
             r["stages"][-1]["best_fitness"] / r["stages"][0]["best_fitness"] - 1
             for r in runs
