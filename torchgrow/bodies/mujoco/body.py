@@ -178,7 +178,7 @@ class PhysicsLegged(Body):
             pick = np.arange(nsim) % len(self.terrains)
             tops = np.stack([tile_tops(self.terrain, s) for s in self.terrains])[pick]
             b.expand("geom_pos")[:, self._tile_ids(), 2] = tops - half_height(self.terrain)
-            b.expand("opt.gravity")[:] = np.array([gravity(slope_of(self.terrain, s)) for s in self.terrains])[pick]
+            b.expand("opt.gravity")[:] = self._gravity(nsim)
         b.reset(keyframe=0)
         return b
 
@@ -189,9 +189,13 @@ class PhysicsLegged(Body):
         """The world's up direction (against gravity) of each of ``nsim`` simulations, (nsim, 3)."""
         if not self.terrains:
             return np.tile([0.0, 0.0, 1.0], (nsim, 1))
+        g = self._gravity(nsim)
+        return -g / np.linalg.norm(g, axis=1, keepdims=True)
+
+    def _gravity(self, nsim: int) -> np.ndarray:
+        """Gravity of each of ``nsim`` simulations on the body's terrains (simulation i on ``i % episodes``)."""
         g = np.array([gravity(slope_of(self.terrain, s)) for s in self.terrains])
-        up = -g / np.linalg.norm(g, axis=1, keepdims=True)
-        return up[np.arange(nsim) % len(self.terrains)]
+        return g[np.arange(nsim) % len(self.terrains)]
 
     def vary(self, generator: torch.Generator) -> PhysicsLegged:
         """On rough ground, a copy on ``terrain.episodes`` terrains drawn from ``generator`` (5.5); else itself."""
