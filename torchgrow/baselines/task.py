@@ -31,13 +31,13 @@ Only single-stage tasks are supported: a fixed network cannot be deconstrained
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from pathlib import Path
 
 from torchgrow.bodies import Body
 from torchgrow.config import ConfigError, Settings, validate
+from torchgrow.config_tree import config_dir
 
-CONF_DIR = Path(__file__).resolve().parents[2] / "conf"
-"""The project's Hydra config tree (``conf/`` beside the package)."""
+CONF_DIR = config_dir()
+"""The project's Hydra config tree (``torchgrow.config_tree``)."""
 
 TASKS: dict[str, str] = {
     "biped_walk": "biped walk {L},{R}, 180 positions, range 1, SADM (6.2, Fig. 6-10)",

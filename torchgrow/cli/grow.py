@@ -10,7 +10,6 @@ that cannot start, a bad network file or checkpoint -- is reported in one line
 from __future__ import annotations
 
 import sys
-from pathlib import Path
 
 import hydra
 from omegaconf import DictConfig
@@ -18,11 +17,12 @@ from omegaconf import DictConfig
 from torchgrow.checkpoint import CheckpointError
 from torchgrow.cli import preflight
 from torchgrow.config import ConfigError
+from torchgrow.config_tree import config_dir
 from torchgrow.io import NetworkFileError
 from torchgrow.run import RunError, grow
 
-CONF_DIR = str(Path(__file__).resolve().parents[2] / "conf")
-"""The project's Hydra config tree (``conf/`` beside the package, as in a checkout or editable install)."""
+CONF_DIR = str(config_dir())
+"""The project's Hydra config tree (``torchgrow.config_tree``: the wheel's copy, or ``conf/`` of a checkout)."""
 
 
 REFUSALS = (ConfigError, NetworkFileError, CheckpointError)
