@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-import torchgrow
+from torchgrow.bodies import registry
 
 TUTORIAL = Path(__file__).resolve().parents[1] / "docs" / "tutorial.md"
 
@@ -34,18 +34,17 @@ def _timeless(lines: list[str]) -> list[str]:
 @pytest.fixture
 def namespace(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    bodies = dict(torchgrow.BODIES)
+    monkeypatch.setattr(registry, "BODIES", dict(registry.BODIES))  # the tutorial registers its body:
+    monkeypatch.setattr(registry, "PARAMS", dict(registry.PARAMS))  # leave the registry as it was
     yield {"__name__": "tutorial"}
-    torchgrow.BODIES.clear()  # the tutorial registers its body: leave the registry as it was
-    torchgrow.BODIES.update(bodies)
 
 
 def test_tutorial_code_blocks_run_and_grow_a_controller_for_the_new_body(namespace, tmp_path, capsys):
     blocks = re.findall(r"```python\n(.*?)```", TUTORIAL.read_text(), re.S)
     assert len(blocks) >= 4
     for k, block in enumerate(blocks):
-        exec(compile(block, f"{TUTORIAL.name}, block {k + 1}", "exec"), namespace)
-    assert torchgrow.BODIES["hopper"] is namespace["Hopper"]
+        exec(compile(block, f"{TUTORIAL.name}, block {k + 1}", "exec", dont_inherit=True), namespace)
+    assert registry.BODIES["hopper"] is namespace["Hopper"] and registry.PARAMS["hopper"] is namespace["HopperParams"]
     result = namespace["result"]
     fitness = [m.best_fitness for m in result.modules]
     assert 0 < result.best_fitness <= result.max_fitness == 102 and fitness == sorted(fitness)

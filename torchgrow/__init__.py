@@ -5,7 +5,7 @@ Implements the method of "The Evolution of Modular Artificial Neural Networks"
 only the newest evolved by a (mu + lambda) ES, earlier ones frozen.
 """
 
-from torchgrow.bodies import BODIES, Biped, Body, make_body
+from torchgrow.bodies import BODIES, Biped, Body, BodySpec, make_body, register_body
 from torchgrow.config import ConfigError, Settings, Stage, validate
 from torchgrow.engine import FitnessError, evaluate, simulate, simulate_network
 from torchgrow.es import ESState, MuPlusLambda
@@ -26,6 +26,7 @@ __all__ = [
     "PLACEMENTS",
     "Biped",
     "Body",
+    "BodySpec",
     "ConfigError",
     "ESState",
     "FitnessError",
@@ -47,6 +48,7 @@ __all__ = [
     "grow_network",
     "load_network",
     "make_body",
+    "register_body",
     "save_network",
     "simulate",
     "simulate_network",

@@ -22,7 +22,7 @@ from typing import Any
 from omegaconf import DictConfig, OmegaConf
 
 import torchgrow.schema  # noqa: F401 -- registers the config schemas with Hydra
-from torchgrow.bodies import BODIES, Body, make_body
+from torchgrow.bodies import Body, make_body, unknown_body
 from torchgrow.es import TIES, MuPlusLambda
 from torchgrow.evaluator.check import evaluator_plan
 from torchgrow.evaluator.plan import EvaluatorPlan
@@ -74,8 +74,9 @@ def _unknown(group: str, data: dict[str, Any], allowed: set[str]) -> None:
 
 def _body(data: dict[str, Any]) -> Body:
     name = data.pop("name", None)
-    if name not in BODIES:
-        raise ConfigError(f"body.name={name!r}: unknown body; expected one of: {', '.join(BODIES)}")
+    why = unknown_body(name)
+    if why is not None:
+        raise ConfigError(f"body.name={name!r}: {why}")
     try:
         return make_body(name, **data)
     except TypeError as err:

@@ -23,6 +23,7 @@ from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING
 
 from torchgrow.bodies.mujoco.terrain import TerrainPlan
+from torchgrow.bodies.registry import PARAMS, load_plugins
 from torchgrow.es import MuPlusLambda
 from torchgrow.evaluator.plan import EvaluatorPlan
 from torchgrow.neurons import NEURONS, NeuronModel
@@ -118,10 +119,13 @@ def _omegaconf_type(hint: Any) -> Any:
     return hint
 
 
-def schema_of(cls: type, name: str) -> type:
-    """A mutable schema dataclass with the fields, types and defaults of the frozen dataclass ``cls``."""
+def schema_of(cls: type, name: str, *, leading: tuple[tuple[str, type, Any], ...] = ()) -> type:
+    """A mutable schema dataclass with the fields, types and defaults of the frozen dataclass ``cls``.
+
+    ``leading``: fields (name, type, ``field(...)``) put before ``cls``' own, such as a body's ``name``.
+    """
     hints = get_type_hints(cls)
-    out = []
+    out = list(leading)
     for f in fields(cls):
         default = f.default
         if isinstance(default, (tuple, list)):
@@ -179,6 +183,24 @@ def register() -> None:
     cs.store(group="schema/placement", name="placement", node=PlacementSchema)
     cs.store(group="schema/es", name="es", node=ESSchema)
     cs.store(group="schema/evaluator", name="evaluator", node=EvaluatorSchema)
+
+
+def body_schema(name: str, params: type) -> type:
+    """The schema of ``body=<name>`` for a body registered with ``params``: ``name`` and the params' fields."""
+    title = "".join(part.capitalize() for part in name.split("_"))
+    return schema_of(params, f"{title}BodySchema", leading=(("name", str, field(default=name)),))
+
+
+def register_bodies() -> None:
+    """Store ``schema/body/<name>`` for every body registered with params, the installed packages' included.
+
+    Run before a config is composed (``scripts/grow.py``, ``scripts/compare.py``): a body's YAML in the
+    user's own config directory names it, ``- /schema/body/<name>@_here_``.
+    """
+    load_plugins()
+    cs = ConfigStore.instance()
+    for name, params in PARAMS.items():
+        cs.store(group="schema/body", name=name, node=body_schema(name, params))
 
 
 register()

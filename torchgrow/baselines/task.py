@@ -112,6 +112,9 @@ def load_task(name: str, *, overrides: list[str] | None = None) -> Task:
         raise ConfigError(f"task={name!r}: unknown task; expected one of: {', '.join(TASKS)}")
     from hydra import compose, initialize_config_dir
 
+    from torchgrow.schema import register_bodies
+
+    register_bodies()
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base=None):
         cfg = compose(config_name="config", overrides=[f"+experiment={name}", "quiet=true", *(overrides or [])])
     settings = validate(cfg)

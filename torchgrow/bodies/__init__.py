@@ -1,9 +1,6 @@
-"""Bodies: batched robots and environments, and a registry by name (thesis 5.4, 5.5)."""
+"""Bodies: batched robots and environments, and a registry by name (thesis 5.4, 5.5; ``registry.py``)."""
 
 from __future__ import annotations
-
-from collections.abc import Callable
-from typing import Any
 
 from torchgrow.bodies.base import Body, Episode, Rollout
 from torchgrow.bodies.dual import DualGaitBody
@@ -18,10 +15,22 @@ from torchgrow.bodies.legged import (
     walk_max_fitness,
 )
 from torchgrow.bodies.mujoco import MujocoBiped, MujocoQuadruped, PhysicsLegged
+from torchgrow.bodies.registry import (
+    BODIES,
+    ENTRY_POINTS,
+    BodyPluginError,
+    BodySpec,
+    body_keys,
+    body_names,
+    is_body,
+    make_body,
+    register_body,
+    unknown_body,
+)
 from torchgrow.bodies.stride import StrideRule, gait_max_fitness
 from torchgrow.bodies.vision import PATTERNS, VisionBody
 
-BODIES: dict[str, Callable[..., Body]] = {
+for _name, _factory in {
     "biped": Biped,
     "quadruped": Quadruped,
     "legged": LeggedBody,
@@ -30,19 +39,16 @@ BODIES: dict[str, Callable[..., Body]] = {
     "integration": IntegrationBody,
     "mujoco_quadruped": MujocoQuadruped,
     "mujoco_biped": MujocoBiped,
-}
-
-
-def make_body(name: str, **settings: Any) -> Body:
-    """Build the body registered as ``name``; the error lists the registered names."""
-    if name not in BODIES:
-        raise KeyError(f"unknown body {name!r}; expected one of: {', '.join(BODIES)}")
-    return BODIES[name](**settings)
+}.items():
+    register_body(_name, _factory)
 
 
 __all__ = [
     "ACTUATORS",
     "BODIES",
+    "ENTRY_POINTS",
+    "BodyPluginError",
+    "BodySpec",
     "GAITS",
     "IntegrationBody",
     "Actuator",
@@ -60,6 +66,11 @@ __all__ = [
     "VisionBody",
     "gait_max_fitness",
     "StrideRule",
+    "body_keys",
+    "body_names",
+    "is_body",
     "make_body",
+    "register_body",
+    "unknown_body",
     "walk_max_fitness",
 ]

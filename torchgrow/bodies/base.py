@@ -40,6 +40,7 @@ stages (``parts`` and ``bind``: 8.3's integration).
 
 from __future__ import annotations
 
+import dataclasses
 from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
 from typing import Any
@@ -108,6 +109,8 @@ class Body(ABC):
     """Bodies whose legs have a lift joint: the output level that lifts a foot (1 fired, 0 silent, 7.3)."""
     seconds_per_step: float | None = None
     """Simulated seconds per step for a body with a clock (physics), None for the step-counting bodies."""
+    params: Any = None
+    """The dataclass of the body's settings, for a body registered with one (``register_body``): it rebuilds it."""
     episodes: int = 1
     """Episodes that score one candidate (copies of the body in different environments, 5.5); fitness is their mean."""
 
@@ -149,7 +152,9 @@ class Body(ABC):
         return None
 
     def settings(self) -> dict[str, Any]:
-        """The keyword arguments that rebuild this body (``make_body(name, **settings)``)."""
+        """The keyword arguments that rebuild this body (``make_body(name, **settings)``): its ``params``' fields."""
+        if self.params is not None:
+            return dataclasses.asdict(self.params)
         return {"steps": self.steps}
 
     def film(self, fire: torch.Tensor, png: Any, gif: Any = None, *, title: str = "") -> str | None:

@@ -14,18 +14,20 @@ import sys
 import hydra
 from omegaconf import DictConfig
 
+from torchgrow.bodies import BodyPluginError
 from torchgrow.checkpoint import CheckpointError
 from torchgrow.cli import preflight
 from torchgrow.config import ConfigError
 from torchgrow.config_tree import config_dir
 from torchgrow.io import NetworkFileError
 from torchgrow.run import RunError, grow
+from torchgrow.schema import register_bodies
 
 CONF_DIR = str(config_dir())
 """The project's Hydra config tree (``torchgrow.config_tree``: the wheel's copy, or ``conf/`` of a checkout)."""
 
 
-REFUSALS = (ConfigError, NetworkFileError, CheckpointError)
+REFUSALS = (ConfigError, NetworkFileError, CheckpointError, BodyPluginError)
 """What stops a run before any work: reported in one line, exit status 2."""
 
 
@@ -65,6 +67,7 @@ def run() -> None:
     """Console entry point: the command line checked (``preflight``), then ``main`` with the resume arguments."""
     argv = resume_arguments(sys.argv[1:])
     try:
+        register_bodies()  # the installed packages' bodies and their schemas, before any composition
         preflight.check(argv, CONF_DIR)
     except REFUSALS as err:
         refuse(err)

@@ -31,6 +31,7 @@ from omegaconf.errors import OmegaConfBaseException
 from torchgrow.cli.hydra_errors import one_line, unparsable
 from torchgrow.config import ConfigError
 from torchgrow.run import accept, resumable, run_dir_is_fresh
+from torchgrow.schema import register_bodies
 from torchgrow.writable import unwritable
 
 MULTIRUN = ("-m", "--multirun")
@@ -41,6 +42,7 @@ HYDRA_OWN = ("hydra.", "hydra/")
 @contextmanager
 def composing(conf_dir: str) -> Iterator[None]:
     """Hydra initialised on ``conf_dir`` for ``compose_job`` (cleared after, so Hydra's app starts afresh)."""
+    register_bodies()
     GlobalHydra.instance().clear()
     try:
         with initialize_config_dir(config_dir=conf_dir, version_base=None, job_name="grow"):

@@ -18,9 +18,7 @@ missing or malformed file, a bad override) print one line and exit with 2.
 from __future__ import annotations
 
 import argparse
-import inspect
 import sys
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any, TextIO
 
@@ -28,7 +26,7 @@ import torch
 import yaml
 from matplotlib.figure import Figure
 
-from torchgrow.bodies import BODIES, Body, make_body
+from torchgrow.bodies import Body, body_keys, make_body, unknown_body
 from torchgrow.engine import Simulation, simulate_network
 from torchgrow.figures import body_legs_figure, save_figure
 from torchgrow.io import NetworkFileError, load_network
@@ -55,38 +53,23 @@ def parse_overrides(items: list[str]) -> dict[str, Any]:
     return out
 
 
-_NAMED = (inspect.Parameter.KEYWORD_ONLY, inspect.Parameter.POSITIONAL_OR_KEYWORD)
-
-
-def constructor_keys(factory: Callable[..., Body]) -> list[str]:
-    """The keyword arguments a body factory accepts, following ``**kwargs`` up a class's bases."""
-    if not isinstance(factory, type):
-        return [p.name for p in inspect.signature(factory).parameters.values() if p.kind in _NAMED]
-    keys: list[str] = []
-    for klass in factory.__mro__:
-        init = klass.__dict__.get("__init__")
-        if init is None:
-            continue
-        params = list(inspect.signature(init).parameters.values())[1:]  # without self
-        keys += [p.name for p in params if p.kind in _NAMED and p.name not in keys]
-        if not any(p.kind is p.VAR_KEYWORD for p in params):
-            break
-    return keys
-
-
 def build_body(recorded: Any, overrides: dict[str, Any], where: str) -> Body:
-    """The body recorded in a network file (its ``describe()`` dict), with ``overrides`` applied."""
+    """The body recorded in a network file (its ``settings``, else its ``describe()`` keys), with ``overrides``."""
     info = dict(recorded) if isinstance(recorded, dict) else {}
     name = overrides.pop("name", info.get("name"))
     if name is None:
         raise UsageError(f"{where}: the file records no body; name one with body.name=NAME")
-    if name not in BODIES:
-        raise UsageError(f"body.name={name!r}: unknown body; expected one of: {', '.join(BODIES)}")
-    accepted = constructor_keys(BODIES[name])
+    why = unknown_body(name)
+    if why is not None:
+        raise UsageError(f"body.name={name!r}: {why}")
+    accepted = body_keys(name)
     unknown = sorted(set(overrides) - set(accepted))
     if unknown:
         raise UsageError(f"unknown body key {unknown[0]!r}; body {name!r} accepts: {', '.join(accepted) or 'none'}")
-    settings = {k: v for k, v in info.items() if k in accepted} | overrides
+    recorded_settings = info.get("settings")  # what Body.settings() wrote; older files: the describe() keys
+    if not isinstance(recorded_settings, dict):
+        recorded_settings = {k: v for k, v in info.items() if k in accepted}
+    settings = recorded_settings | overrides
     try:
         return make_body(name, **settings)
     except (TypeError, ValueError) as err:

@@ -18,7 +18,7 @@ def gait_rows(run_dir: Path) -> list[tuple[str, dict[str, float]]]:
     path = run_dir / "network.json"
     if not path.exists():
         return []
-    from torchgrow.bodies import BODIES, make_body
+    from torchgrow.bodies import is_body, make_body
     from torchgrow.bodies.dual import DualGaitBody
     from torchgrow.bodies.integration import IntegrationBody
     from torchgrow.engine import simulate_network
@@ -26,7 +26,7 @@ def gait_rows(run_dir: Path) -> list[tuple[str, dict[str, float]]]:
 
     data = json.loads(path.read_text())
     info = data.get("body") or {}
-    if info.get("name") not in BODIES:
+    if not is_body(info.get("name")):
         return []
     body = make_body(info["name"], **info.get("settings", {}))
     if not isinstance(body, (DualGaitBody, IntegrationBody)):  # the bodies that score each gait apart

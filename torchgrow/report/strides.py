@@ -22,13 +22,13 @@ def run_gait(run: dict) -> tuple[dict | None, bool]:
     path = run["_dir"] / "network.json"
     if not path.exists():
         return None, False
-    from torchgrow.bodies import BODIES, make_body
+    from torchgrow.bodies import is_body, make_body
     from torchgrow.engine import simulate_network
     from torchgrow.io import load_network
 
     network, data = load_network(path)
     info = data.get("body") or {}
-    if info.get("name") not in BODIES or "legs" not in info or "contact" not in info:
+    if not is_body(info.get("name")) or "legs" not in info or "contact" not in info:
         return None, False
     body = make_body(info["name"], **info.get("settings", {}))
     sim = simulate_network(network, body)
