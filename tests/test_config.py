@@ -104,6 +104,7 @@ def test_a_single_number_starts_every_neuron_there():
     assert settings.init_ranges["alpha"] == (0.5, 0.5)
 
 
+@pytest.mark.integration  # a subprocess
 @pytest.mark.parametrize(
     "override,message",
     [

@@ -42,6 +42,7 @@ def test_no_evaluator_given_is_local_and_the_yaml_files_state_the_dataclass_defa
     assert local_yaml["name"] == own["name"] == "local"
 
 
+@pytest.mark.integration  # a subprocess
 def test_importing_torchgrow_does_not_import_ray():
     code = "import sys, torchgrow, torchgrow.evaluator, torchgrow.growth; print('ray' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, timeout=HANG_GUARD_S)

@@ -42,6 +42,7 @@ def _run(*argv: str) -> tuple[int, str]:
     return run(list(argv), stream=out), out.getvalue()
 
 
+@pytest.mark.integration  # a subprocess
 def test_inspect_script_output_matches_the_golden_text(network_file):
     proc = subprocess.run(
         [sys.executable, str(ROOT / "scripts" / "inspect.py"), str(network_file)],

@@ -21,6 +21,8 @@ from torchgrow.config import validate
 from torchgrow.growth import grow_network
 from torchgrow.io import NetworkFileError, load_network, network_to_json, save_network
 
+pytestmark = pytest.mark.integration  # fuzz (hypothesis)
+
 FUZZ = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 
 

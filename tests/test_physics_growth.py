@@ -19,6 +19,8 @@ from torchgrow.growth import Hooks, grow_network  # noqa: E402
 from torchgrow.io import network_to_json  # noqa: E402
 from torchgrow.run import grow  # noqa: E402
 
+pytestmark = pytest.mark.integration  # MuJoCo growth runs
+
 ROOT = Path(__file__).resolve().parents[1]
 CONF = ROOT / "conf"
 TINY = ["es.mu=4", "es.lam=12", "body.steps=60", "quiet=true", "film=false"]

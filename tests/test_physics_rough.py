@@ -11,6 +11,8 @@ from tests.test_physics_growth import _net, _settings  # noqa: E402
 from torchgrow.growth import grow_network  # noqa: E402
 from torchgrow.io import network_to_dict  # noqa: E402
 
+pytestmark = pytest.mark.integration  # MuJoCo growth runs
+
 TINY_ROUGH = ("stages.1.body.terrain.holdout=3", "stages.1.body.terrain.episodes=2")
 
 

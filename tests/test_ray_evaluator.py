@@ -29,6 +29,8 @@ from torchgrow.evaluator import EvaluatorPlan  # noqa: E402
 from torchgrow.evaluator.pool import EvaluatorError, RayPool  # noqa: E402
 from torchgrow.run import grow  # noqa: E402
 
+pytestmark = pytest.mark.integration  # Ray actors
+
 CONF = Path(__file__).resolve().parents[1] / "conf"
 TINY = ["+experiment=mujoco_trot", "es.mu=4", "es.lam=12", "body.steps=40", "quiet=true", "film=false"]
 GROWTH = ["growth.generations=2", "growth.max_modules=2", "body.threads=1"]

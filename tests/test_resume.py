@@ -54,9 +54,13 @@ def _scalars(run: Path) -> dict[str, list[tuple[int, float]]]:
 
 
 def wait_for_a_checkpoint(proc: subprocess.Popen, run: Path) -> None:
-    """Wait, however long a loaded machine takes, until the run has written a checkpoint (or has ended)."""
+    """Wait, however long a loaded machine takes, until the run has written a checkpoint; fail if it ended first.
+
+    Every kill that follows is then a kill of a run with a checkpoint to resume from.
+    """
     while not list((run / "checkpoints").glob("ckpt-*.pt")) and proc.poll() is None:
         time.sleep(0.02)
+    assert list((run / "checkpoints").glob("ckpt-*.pt")), f"the run ended (status {proc.poll()}) with no checkpoint"
 
 
 def _resume_until_done(run: Path) -> int:

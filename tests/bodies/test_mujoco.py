@@ -15,6 +15,8 @@ from torchgrow.genome import GenomeSpec  # noqa: E402
 from torchgrow.network import ModularNetwork  # noqa: E402
 from torchgrow.placement import Placement  # noqa: E402
 
+pytestmark = pytest.mark.integration  # MuJoCo physics
+
 CPU = torch.device("cpu")
 
 
@@ -129,7 +131,14 @@ def test_the_engine_scores_a_network_as_the_body_scores_its_commands():
     assert body.max_fitness is None
     gait = sim.report(body)
     assert set(gait) == {
-        "distance_m", "speed_m_s", "flipped", "hip_sweep", "strokes", "mean_stroke", "strides", "ceiling_m",
+        "distance_m",
+        "speed_m_s",
+        "flipped",
+        "hip_sweep",
+        "strokes",
+        "mean_stroke",
+        "strides",
+        "ceiling_m",
         "share_of_ceiling",
     }
     assert set(gait["hip_sweep"]) == {"FL", "FR", "RL", "RR"}

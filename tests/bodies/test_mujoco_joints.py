@@ -14,6 +14,8 @@ from tests.bodies.test_mujoco import trot  # noqa: E402
 from torchgrow.bodies import make_body  # noqa: E402
 from torchgrow.bodies.mujoco.model import FOOT_RADIUS, leg_reach  # noqa: E402
 
+pytestmark = pytest.mark.integration  # MuJoCo physics
+
 CPU = torch.device("cpu")
 
 

@@ -11,6 +11,8 @@ pytest.importorskip("mujoco")
 from torchgrow.bodies import make_body  # noqa: E402
 from torchgrow.bodies.mujoco import gl, render  # noqa: E402
 
+pytestmark = pytest.mark.integration  # MuJoCo rendering
+
 STEPS = 100
 
 

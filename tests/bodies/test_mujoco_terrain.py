@@ -13,6 +13,8 @@ from torchgrow.bodies import make_body  # noqa: E402
 from torchgrow.bodies.mujoco.terrain import HOLDOUT_BASE, TerrainPlan, half_height, tile_names, tile_tops  # noqa: E402
 from torchgrow.config import ConfigError, validate  # noqa: E402
 
+pytestmark = pytest.mark.integration  # MuJoCo physics
+
 ROUGH = {"bumps": 0.02, "slope": 5.0, "episodes": 3, "holdout": 5}
 
 
