@@ -8,6 +8,15 @@ edge to ``a.b.c`` only, and ``from a.b import c`` an edge to the submodule
 ``a.b.c`` when ``c`` is one, else to the package ``a.b`` (its ``__init__``):
 a package's ``__init__`` re-exporting its submodules and a submodule importing
 a sibling by its full name make no false cycle.
+
+Importing ``a.b.c`` from outside the package ``a.b`` also runs ``a/b/__init__.py``
+first: ``with_packages`` adds those edges (to every package above the target that
+the importer is not inside; the root package ``torchgrow``, the public facade
+that imports everything, is left out: the layering test forbids importing it
+from inside).  Issue 24: ``engine -> bodies.base`` runs ``bodies/__init__``, which
+imports the integration body, which imported the engine inside a function: a
+cycle only these edges show.  On top of that the package is drawn in layers
+(``LAYERS``): no module imports a module of a higher layer.
 """
 
 from __future__ import annotations
@@ -100,6 +109,54 @@ def import_graph(root: Path = ROOT, package: str = "torchgrow") -> Graph:
     return graph
 
 
+def with_packages(graph: Mapping[str, set[str]], root: str = "torchgrow") -> Graph:
+    """``graph`` plus, for each edge, an edge to every package above its target that the importer is outside of."""
+    out = {module: set(edges) for module, edges in graph.items()}
+    for module, edges in graph.items():
+        for target in edges:
+            parts = target.split(".")
+            for n in range(2, len(parts)):
+                package = ".".join(parts[:n])
+                if package in graph and package != root and not f"{module}.".startswith(f"{package}."):
+                    out[module].add(package)
+    return out
+
+
+LAYERS = (
+    ("atomic", "writable", "config_tree", "neurons", "plan", "placement", "physics_report", "bodies"),
+    ("module", "network", "genome", "es", "inspection", "io"),
+    ("engine", "evaluator", "figures"),
+    ("settings", "schema", "config", "resources"),
+    ("growth",),
+    ("checkpoint", "progress", "dashboard", "report", "baselines", "bench", "bench_ray"),
+    ("run",),
+    ("cli",),
+    ("",),
+)
+"""torchgrow's units (top-level modules and subpackages), bottom layer first; ``""`` is the facade ``torchgrow``.
+
+Foundations that import no other unit (the bodies among them: a body knows no network, engine or file
+format); the network, its genome and file; simulating and scoring; configuration; growth; what is built
+on growth; the run; the command lines; the public names.  A unit may import its own layer's or lower ones.
+"""
+
+
+def _unit(module: str) -> str:
+    return module.split(".")[1] if "." in module else ""
+
+
+def upward_arrows(graph: Mapping[str, set[str]], layers: tuple[tuple[str, ...], ...] = LAYERS) -> list[str]:
+    """Every edge from a unit to a unit of a higher layer, and every unit no layer lists, as lines."""
+    layer = {unit: k for k, units in enumerate(layers) for unit in units}
+    found = sorted({f"{_unit(m) or 'torchgrow'}: in no layer of LAYERS" for m in graph if _unit(m) not in layer})
+    for module, edges in sorted(graph.items()):
+        for target in sorted(edges):
+            a, b = _unit(module), _unit(target)
+            if a in layer and b in layer and layer[b] > layer[a]:
+                found.append(f"{module} -> {target} (layer {layer[a]} imports layer {layer[b]})")
+    return found
+
+
 def _components(graph: Mapping[str, set[str]]) -> list[list[str]]:
     """The strongly connected components of ``graph`` (Tarjan's algorithm, iterative)."""
     index: dict[str, int] = {}
@@ -173,12 +230,49 @@ def _package(tmp_path: Path, files: Mapping[str, str]) -> Graph:
     return import_graph(tmp_path, "pkg")
 
 
-def test_torchgrow_has_no_import_cycle():
-    graph = import_graph()
+def test_torchgrow_has_no_import_cycle_package_inits_included():
+    graph = with_packages(import_graph())
     assert len(graph) >= len(list((ROOT / "torchgrow").rglob("*.py"))) > 50
     assert "torchgrow.figures" in graph["torchgrow.run"] and "torchgrow.bodies.base" in graph["torchgrow.bodies"]
+    assert "torchgrow.bodies" in graph["torchgrow.engine"]  # engine imports bodies.base: bodies/__init__ runs
     cycles = find_cycles(graph)
     assert not cycles, "import cycles in torchgrow:\n" + "\n".join(" -> ".join(c) for c in cycles)
+
+
+def test_no_module_imports_a_higher_layer_and_the_bodies_import_no_other_unit():
+    graph = with_packages(import_graph())
+    arrows = upward_arrows(graph)
+    assert not arrows, "upward arrows in torchgrow's import graph:\n" + "\n".join(arrows)
+    outside = {t for m, e in graph.items() if _unit(m) == "bodies" for t in e if _unit(t) != "bodies"}
+    assert not outside, f"the bodies import {sorted(outside)}"
+
+
+def test_the_layer_check_finds_an_upward_arrow_and_an_unplaced_unit():
+    graph = {"torchgrow.bodies.integration": {"torchgrow.engine"}, "torchgrow.engine": set(), "torchgrow.new": set()}
+    assert upward_arrows(graph) == [
+        "new: in no layer of LAYERS",
+        "torchgrow.bodies.integration -> torchgrow.engine (layer 0 imports layer 2)",
+    ]
+
+
+def test_a_cycle_through_a_package_init_is_found_only_with_its_edges(tmp_path):
+    graph = _package(
+        tmp_path,
+        {
+            "pkg/__init__.py": "from pkg.engine import run\n",
+            "pkg/engine.py": "from pkg.bodies.base import Body\n",
+            "pkg/bodies/__init__.py": "from pkg.bodies.base import Body\nfrom pkg.bodies.integration import Integ\n",
+            "pkg/bodies/base.py": "class Body: ...\n",
+            "pkg/bodies/integration.py": (
+                "from pkg.bodies.base import Body\n\nclass Integ(Body):\n    def bind(self):\n"
+                "        from pkg.engine import run\n"
+            ),
+        },
+    )
+    assert find_cycles(graph) == []  # the cycle runs through bodies/__init__, which no edge reaches
+    full = with_packages(graph, root="pkg")
+    assert full["pkg.engine"] == {"pkg.bodies.base", "pkg.bodies"} and "pkg.bodies" not in full["pkg.bodies.base"]
+    assert find_cycles(full) == [["pkg.bodies", "pkg.bodies.integration", "pkg.engine", "pkg.bodies"]]
 
 
 def test_the_figures_import_the_bodies_and_no_body_imports_the_vision_figure():

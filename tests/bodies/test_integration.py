@@ -15,6 +15,7 @@ from torchgrow.config import validate
 from torchgrow.engine import network_candidates, run_network
 from torchgrow.genome import GenomeSpec, Population
 from torchgrow.growth import Hooks, grow_network
+from torchgrow.growth.parts import bind_parts
 from torchgrow.io import network_to_dict, save_network
 from torchgrow.network import ModularNetwork
 from torchgrow.placement import Placement
@@ -44,7 +45,7 @@ def _gait(seed: int) -> ModularNetwork:
 
 
 def _body(steps: int = 500) -> IntegrationBody:
-    return IntegrationBody(steps=steps, networks={"vision": _eye(), "walk": _gait(8), "jump": _gait(9)})
+    return make_body("integration", steps=steps, networks={"vision": _eye(), "walk": _gait(8), "jump": _gait(9)})
 
 
 def test_the_earlier_networks_outputs_are_the_interface_sensors_and_the_selected_gait_the_target():
@@ -53,7 +54,8 @@ def test_the_earlier_networks_outputs_are_the_interface_sensors_and_the_selected
     x = body.sensor_inputs(3, device=torch.device("cpu"), dtype=torch.float32)  # (T, P, K, 8)
     assert x.shape == (500, 3, 2, 8)
     assert bool((x[:, :, 0, :4] == 1).all()) and bool((x[:, :, 1, :4] == -1).all())  # walk seen, retreat seen
-    walk = run_network(network_candidates(body.networks["walk"]), body.networks["walk"].model, 500, None)[:, 0, :2]
+    walker = body.networks["walk"].network
+    walk = run_network(network_candidates(walker), walker.model, 500, None)[:, 0, :2]
     assert torch.equal(x[:, 0, 0, 4:6], (walk > 0.5).float() * 2 - 1)
     targets = body.targets()
     assert torch.equal(targets[:, 0], walk > 0.5) and targets[:, 0].any() and not targets[:, 0].all()
@@ -74,7 +76,9 @@ def test_the_body_rebuilds_from_its_settings_and_refuses_to_run_unbound():
     with pytest.raises(RuntimeError, match="not bound"):
         unbound.rollout(torch.zeros(500, 1, 2, 2, dtype=torch.bool))
     with pytest.raises(ValueError, match=r"missing \['jump'\]"):
-        unbound.bind({"vision": _eye(), "walk": _gait(8)})
+        bind_parts(unbound, {"vision": _eye(), "walk": _gait(8)})
+    with pytest.raises(ValueError, match=r"networks.walk=3: expected a network file, a network dict or a network"):
+        make_body("integration", networks={"vision": _eye(), "walk": 3, "jump": _gait(9)})
     with pytest.raises(ValueError, match="select_patterns"):
         IntegrationBody(select_patterns=["walk"])
 
@@ -125,7 +129,7 @@ def test_the_earlier_networks_are_bit_identical_after_the_interface_grows():
     for k, name in enumerate(result.parts):
         assert json.dumps(network_to_dict(result.parts[name])) == last[k], name
     body = settings.stages[3].body
-    assert all(body.networks[k] is result.parts[k] for k in result.parts)  # the body runs the frozen parts
+    assert all(body.networks[k].network is result.parts[k] for k in result.parts)  # it runs the frozen parts
     net = result.network  # the interface: its own network, hearing the parts' outputs as sensors
     assert net.n_sensors == 8 and net.module_sizes == result.stages[3].module_sizes
     assert result.max_fitness == 2000 and 0 < result.best_fitness <= 2000

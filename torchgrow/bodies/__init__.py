@@ -36,11 +36,11 @@ for _name, _factory in {
     "legged": LeggedBody,
     "vision": VisionBody,
     "dual_gait": DualGaitBody,
-    "integration": IntegrationBody,
     "mujoco_quadruped": MujocoQuadruped,
     "mujoco_biped": MujocoBiped,
 }.items():
     register_body(_name, _factory)
+# "integration" is registered by torchgrow.growth.parts, which builds its parts with the engine (8.3)
 
 
 __all__ = [

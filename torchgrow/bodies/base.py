@@ -42,6 +42,7 @@ from __future__ import annotations
 
 import dataclasses
 from abc import ABC, abstractmethod
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -60,6 +61,24 @@ class Rollout:
     fitness: torch.Tensor
     positions: torch.Tensor
     extras: dict[str, torch.Tensor] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Part:
+    """A frozen network of an earlier stage as a body built on it uses it (8.3's integration, ``Body.bind``).
+
+    ``play(body, steps)``: with a body, the positions (T, [K,] J) of the network's one
+    simulation on it; with None, the outputs it fires (T, n_outputs) bool running
+    free for ``steps`` steps.  ``record``: the network as its file records it, for
+    the settings of a body built on it.  ``network`` is the network itself.
+    ``torchgrow.growth.parts`` makes parts; the bodies never call the engine.
+    """
+
+    network: Any
+    n_sensors: int
+    n_outputs: int
+    play: Callable[[Body | None, int], torch.Tensor]
+    record: dict[str, Any]
 
 
 class Episode(ABC):
@@ -182,8 +201,8 @@ class Body(ABC):
         """
         return self
 
-    def bind(self, parts: dict[str, Any]) -> None:
-        """Build the body on the networks of earlier stages (``parts``: stage name -> network), 8.3.
+    def bind(self, parts: dict[str, Part]) -> None:
+        """Build the body on the networks of earlier stages (``parts``: stage name -> ``Part``), 8.3.
 
         Called when the body's stage starts, for a body that names ``parts``.
         """

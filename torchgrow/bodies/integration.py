@@ -24,32 +24,21 @@ network's corresponding output at that step; with 2 outputs, 500 steps and 2
 gaits the maximum is 2000 (thesis: 1997 with interface modules 2:4:3:5:2).
 
 The networks come from earlier stages of the same run (``parts``, bound when
-the interface stage starts) or are given directly (``networks``: network files
-or their dicts), so the body rebuilds from its ``settings()`` alone.
+the interface stage starts) or are given directly (``networks``), so the body
+rebuilds from its ``settings()`` alone.  The body receives each network as a
+``Part`` (``bodies.base``): what it outputs when played, on a body or free
+running; ``torchgrow.growth.parts`` makes them from networks, network files or
+their dicts with the engine, so the bodies import neither engine nor io.
 """
 
 from __future__ import annotations
 
-import json
-from pathlib import Path
 from typing import Any
 
 import torch
 
-from torchgrow.bodies.base import Body, Rollout
+from torchgrow.bodies.base import Body, Part, Rollout
 from torchgrow.bodies.vision import VisionBody
-
-
-def _network(value: Any, name: str):
-    from torchgrow.io import load_network, network_from_dict
-
-    if isinstance(value, (str, Path)):
-        return load_network(value)[0]
-    if isinstance(value, dict):
-        return network_from_dict(json.loads(json.dumps(value)), source=f"integration network {name!r}")
-    if hasattr(value, "growth_modules"):
-        return value
-    raise ValueError(f"networks.{name}={value!r}: expected a network file, a network dict or a network")
 
 
 class IntegrationBody(Body):
@@ -65,7 +54,7 @@ class IntegrationBody(Body):
         gaits: list[str] | tuple[str, ...] = ("walk", "jump"),
         select_patterns: list[str] | tuple[str, ...] = ("walk", "retreat"),
         steps: int = 500,
-        networks: dict[str, Any] | None = None,
+        networks: dict[str, Part] | None = None,
     ) -> None:
         gaits, select_patterns = tuple(map(str, gaits)), tuple(map(str, select_patterns))
         if len(gaits) < 2 or len(set(gaits)) != len(gaits) or select in gaits:
@@ -78,19 +67,17 @@ class IntegrationBody(Body):
         self.names = (select, *gaits)
         self.parts = self.names if networks is None else ()  # bound at its stage's start, from those stages
         self.n_patterns = len(gaits)
-        self.networks: dict[str, Any] = {}
+        self.networks: dict[str, Part] = {}
         self.n_actuators = 2
         self._sensors: torch.Tensor | None = None
         if networks is not None:
             missing = sorted(set(self.names) - set(networks))
             if missing:
                 raise ValueError(f"networks: missing {missing}; expected one per name of {list(self.names)}")
-            self.bind({k: _network(networks[k], k) for k in self.names})
+            self.bind(networks)
 
-    def bind(self, parts: dict[str, Any]) -> None:
-        """Take the vision and gait networks (by stage name) and record what each outputs (8.3)."""
-        from torchgrow.engine import network_candidates, run_network, simulate_network
-
+    def bind(self, parts: dict[str, Part]) -> None:
+        """Take the vision and gait networks (by stage name, as ``Part``s) and record what each outputs (8.3)."""
         missing = [k for k in self.names if k not in parts]
         if missing:
             raise ValueError(
@@ -100,24 +87,23 @@ class IntegrationBody(Body):
         nets = {k: parts[k] for k in self.names}
         vision = nets[self.select]
         grid = round(vision.n_sensors**0.5)
-        if grid * grid != vision.n_sensors or len(vision.outputs) != VisionBody.n_actuators:
+        if grid * grid != vision.n_sensors or vision.n_outputs != VisionBody.n_actuators:
             raise ValueError(f"{self.select!r}: a vision network has a square grid of sensors and 4 outputs")
         eye = VisionBody(grid=grid, present="all")
         names = [p.name for p in eye.patterns]
         unknown = [p for p in self.select_patterns if p not in names]
         if unknown:
             raise ValueError(f"select_patterns {unknown} are not patterns of the {grid}x{grid} grid ({names})")
-        seen = simulate_network(vision, eye).positions[0, 0] > 0.5  # (all patterns, 4) legs fired
+        seen = vision.play(eye, eye.steps)[0] > 0.5  # (all patterns, 4) legs fired
         chosen = seen[[names.index(p) for p in self.select_patterns]]  # (K, 4)
         outs = []
         for g in self.gaits:
             net = nets[g]
-            if net.n_sensors or not net.outputs:
+            if net.n_sensors or not net.n_outputs:
                 raise ValueError(f"{g!r}: a gait network has no sensors and some outputs")
-            if len(net.outputs) != self.n_actuators:
-                raise ValueError(f"{g!r} drives {len(net.outputs)} outputs; the interface relays {self.n_actuators}")
-            out = run_network(network_candidates(net), net.model, self.steps, None)[:, 0]
-            outs.append(out[:, net.outputs] > 0.5)  # (T, 2)
+            if net.n_outputs != self.n_actuators:
+                raise ValueError(f"{g!r} drives {net.n_outputs} outputs; the interface relays {self.n_actuators}")
+            outs.append(net.play(None, self.steps))  # (T, 2) fired
         gait_fire = torch.cat(outs, 1)  # (T, 2 * gaits)
         t, k = self.steps, len(self.gaits)
         sensors = torch.cat([chosen.unsqueeze(0).expand(t, k, -1), gait_fire.unsqueeze(1).expand(t, k, -1)], 2)
@@ -173,8 +159,6 @@ class IntegrationBody(Body):
 
     def settings(self) -> dict[str, Any]:
         """The keyword arguments that rebuild this body, the earlier networks included (as dicts)."""
-        from torchgrow.io import network_to_dict
-
         out: dict[str, Any] = {
             "select": self.select,
             "gaits": list(self.gaits),
@@ -182,5 +166,5 @@ class IntegrationBody(Body):
             "steps": self.steps,
         }
         if self.networks:
-            out["networks"] = {k: network_to_dict(v) for k, v in self.networks.items()}
+            out["networks"] = {k: v.record for k, v in self.networks.items()}
         return out

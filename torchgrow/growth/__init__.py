@@ -3,6 +3,7 @@
 * ``loop``: ``grow_network``, the loop itself, top to bottom;
 * ``module``: one module's start, generations, restarts and freezing;
 * ``stage``: a curriculum stage's entry and exit (deconstraint, 5.5);
+* ``parts``: earlier stages' networks as the parts of a body built on them (8.3);
 * ``records``: ``ModuleRecord``, ``StageRecord``, ``ModuleProgress``,
   ``GrowthState``, each with its checkpoint form;
 * ``observer``: ``GrowthObserver``, the events the loop reports.

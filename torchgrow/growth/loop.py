@@ -42,6 +42,7 @@ from torchgrow.growth.module import (
     start_module,
 )
 from torchgrow.growth.observer import GrowthObserver, Observers
+from torchgrow.growth.parts import bind_parts
 from torchgrow.growth.records import GrowthState
 from torchgrow.growth.stage import enter_stage, module_body, next_stage, stage_over
 from torchgrow.network import ModularNetwork
@@ -90,7 +91,7 @@ def _begin(
         generator.set_state(rng)
         stage = settings.stages[state.stage]
         if stage.body.parts:
-            stage.body.bind(state.parts)
+            bind_parts(stage.body, state.parts)
         watch.stage_started(state.stage, stage)
         return state
     net = network or ModularNetwork(neuron=settings.neuron.name, n_sensors=settings.body.n_sensors)

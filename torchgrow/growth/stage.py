@@ -13,6 +13,7 @@ from __future__ import annotations
 from torchgrow.bodies.base import Body
 from torchgrow.engine import simulate_network
 from torchgrow.growth.module import at_maximum
+from torchgrow.growth.parts import bind_parts
 from torchgrow.growth.records import GrowthState, StageRecord
 from torchgrow.io import load_network, network_from_dict, network_to_dict
 from torchgrow.network import ModularNetwork
@@ -76,7 +77,7 @@ def enter_stage(state: GrowthState, settings: Settings, k: int) -> None:
     if k and st.isolated:
         state.parts[settings.stages[k - 1].name] = state.network
     if st.body.parts:
-        st.body.bind(state.parts)
+        bind_parts(st.body, state.parts)
     if k and st.isolated:
         state.network = ModularNetwork(neuron=settings.neuron.name, n_sensors=st.body.n_sensors)
     elif st.body.n_sensors > state.network.n_sensors and st.source is None:
