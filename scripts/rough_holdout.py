@@ -22,13 +22,14 @@ from __future__ import annotations
 import argparse
 import json
 import statistics
+import sys
 from pathlib import Path
 
 import torch
 
 from torchgrow.bodies import make_body
 from torchgrow.engine import simulate_network
-from torchgrow.io import load_network, network_from_dict, network_to_dict
+from torchgrow.io import NetworkFileError, load_network, network_from_dict, network_to_dict
 
 
 def scripted_trot(steps: int, half: int = 25) -> torch.Tensor:
@@ -66,11 +67,27 @@ def held_out(run: Path) -> dict[str, list[float]]:
     }
 
 
+def check_run(run: Path) -> None:
+    """Refuse, in one line, a directory that is not a finished rough-ground run."""
+    for name in ("network.json", "summary.json"):
+        if not (run / name).is_file():
+            raise NetworkFileError(f"{run}: no {name}; expected a finished mujoco_trot_rough run directory")
+    settings = json.loads((run / "network.json").read_text()).get("body", {}).get("settings", {})
+    if not (settings.get("terrain") or {}).get("holdout"):
+        raise NetworkFileError(f"{run}: its body has no held-out terrains (body.terrain.holdout); not a rough run")
+
+
 def main() -> None:
     """Print the held-out table of the runs given."""
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("runs", type=Path, nargs="+")
     args = ap.parse_args()
+    try:
+        for run in args.runs:
+            check_run(run)
+    except (NetworkFileError, json.JSONDecodeError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        sys.exit(2)
     names = ("grown", "flat stage", "scripted trot")
     print("| run | " + " | ".join(f"{n} (m), mean (range)" for n in names) + " |")
     print("|---|" + "---|" * len(names))

@@ -14,6 +14,8 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 
+import torch
+
 from torchgrow.settings import Settings, Stage
 
 FLOAT_BYTES = 4
@@ -30,11 +32,17 @@ class Estimate:
 
 
 def stage_bytes(stage: Stage, neurons: int) -> int:
-    """Bytes of one evaluation of ``stage``'s population on a network of ``neurons`` neurons."""
+    """Bytes of one evaluation of ``stage``'s population on a network of ``neurons`` neurons.
+
+    A body scoring each candidate on several environments (rough ground, 5.5) simulates that many
+    copies of every candidate at once (``engine.repeat_candidates``): the ``episodes`` of a generation's
+    drawn body (``Body.vary``; the draw here uses a generator of its own, not the run's).
+    """
     body = stage.body
+    copies = body.vary(torch.Generator().manual_seed(0)).episodes
     per_candidate = 2 * neurons * neurons + neurons * body.n_sensors
     per_candidate += (body.steps + 1) * max(body.n_patterns, 1) * neurons
-    return FLOAT_BYTES * (stage.es.mu + stage.es.lam) * per_candidate
+    return FLOAT_BYTES * (stage.es.mu + stage.es.lam) * copies * per_candidate
 
 
 def largest_evaluation(settings: Settings) -> Estimate:

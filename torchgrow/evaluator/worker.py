@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import os
+from collections import OrderedDict
 from typing import Any
 
 import torch
@@ -22,13 +23,18 @@ from torchgrow.genome import Candidates
 from torchgrow.neurons import get_neuron
 
 
+BODIES_KEPT = 4
+"""Bodies an actor keeps built, the most recently used: a rough-ground body is a new one each generation
+(its drawn terrains are part of its settings, 5.5), so an unbounded cache would grow for the whole run."""
+
+
 class SliceWorker:
-    """Scores slices of a population on its own bodies (one per registry name and settings)."""
+    """Scores slices of a population on its own bodies (one per registry name and settings, ``BODIES_KEPT``)."""
 
     def __init__(self, threads: int) -> None:
         torch.set_num_threads(1)
         self.threads = threads
-        self.bodies: dict[str, Body] = {}
+        self.bodies: OrderedDict[str, Body] = OrderedDict()
 
     def pid(self) -> int:
         """The actor's process id (a test kills it)."""
@@ -40,6 +46,9 @@ class SliceWorker:
         if key not in self.bodies:
             own = {**settings, "threads": self.threads} if "threads" in settings else settings
             self.bodies[key] = make_body(name, **own)
+            while len(self.bodies) > BODIES_KEPT:
+                self.bodies.popitem(last=False)
+        self.bodies.move_to_end(key)
         return self.bodies[key]
 
     def score(
