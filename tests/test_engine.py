@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 import torch
 
-from torchgrow.bodies import Biped, Body, Rollout
+from torchgrow.bodies import Biped, Body, Episode, Rollout
 from torchgrow.engine import FitnessError, evaluate, network_candidates, simulate, simulate_network
 from torchgrow.es import MuPlusLambda
 from torchgrow.genome import GenomeSpec
@@ -113,3 +113,39 @@ def test_output_and_sensor_counts_must_match_the_body():
     net.outputs = [0]
     with pytest.raises(ValueError, match="outputs"):
         simulate_network(net, Biped())
+
+
+class _Countdown(Episode):
+    """Copy i's episode ends after ``ends[i]`` steps; it scores the commands it fired before then."""
+
+    def __init__(self, ends: list[int]) -> None:
+        self.ends = torch.tensor(ends)
+        self.k, self.calls = 0, 0
+        self.score = torch.zeros(len(ends))
+        self.sensors = None
+        self.done = torch.zeros(len(ends), dtype=torch.bool)
+
+    def step(self, fire: torch.Tensor) -> None:
+        self.calls += 1
+        self.score += (fire[:, 0] & ~self.done).float()  # a finished copy's commands are ignored
+        self.k += 1
+        self.done = self.k >= self.ends
+        return None
+
+    def finish(self) -> Rollout:
+        return Rollout(self.score, torch.zeros(0))
+
+
+def test_the_closed_loop_stops_once_every_copy_is_done_and_a_done_copy_stops_scoring():
+    from torchgrow.engine import run_closed_loop
+    from torchgrow.genome import Candidates
+    from torchgrow.neurons import MP
+
+    # one MP neuron inhibiting itself: it fires at steps 0, 2, 4, ... (rest output -1, so s(0) = +1)
+    cand = Candidates(torch.zeros(3, 1, 0), -torch.ones(3, 1, 1), {}, [0])
+    episode = _Countdown([2, 5, 9])
+    out = run_closed_loop(cand, MP, 20, episode)
+    assert episode.calls == 9  # the longest episode's steps, not 20
+    assert episode.finish().fitness.tolist() == [1.0, 3.0, 5.0]  # fired at 0 | 0, 2, 4 | 0, 2, 4, 6, 8
+    assert out[:9, 0, 0].tolist() == [1.0, -1.0] * 4 + [1.0]
+    assert bool((out[9:] == MP.rest_output).all())  # the steps not run: the rest output

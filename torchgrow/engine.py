@@ -147,6 +147,7 @@ def run_closed_loop(cand: Candidates, model: NeuronModel, steps: int, episode: E
     the output neurons' spikes of step k then drive the episode's step k.
     Whole-population tensor ops inside the loop, as in ``run_network``, on one
     CPU thread (restored after): more would contend with the body's own threads.
+    The loop ends early once every copy's episode is done (``Episode.done``).
     """
     w_n, w_s = cand.w_n, cand.w_s
     p, n = w_n.shape[0], w_n.shape[1]
@@ -171,6 +172,9 @@ def run_closed_loop(cand: Candidates, model: NeuronModel, steps: int, episode: E
                 torch.baddbmm(torch.bmm(x.to(dt).unsqueeze(1), ws_t), ys[k], w_t, out=s)
             _, state = model.step(s, params, state, out=ys[k + 1])
             x = episode.step(ys[k + 1][:, 0, sel] > FIRING_LEVEL)
+            if episode.done is not None and bool(episode.done.all()):  # every copy has finished
+                record[k + 2 :].fill_(model.rest_output)
+                break
     finally:
         torch.set_num_threads(threads)
     return record[1:, :, 0]

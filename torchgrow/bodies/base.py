@@ -30,8 +30,10 @@ are stepped instead: ``start(batch)`` gives an ``Episode`` whose ``sensors``
 (P, n_sensors) the network hears at its first step; then the engine alternates
 one batched network step and ``Episode.step(fire)`` (P, n_actuators) bool, which
 advances the body and returns the sensors of the next step, and
-``Episode.finish()`` gives the ``Rollout``.  ``rollout(fire)`` of such a body
-plays a whole command sequence through an episode, open loop.
+``Episode.finish()`` gives the ``Rollout``.  ``Episode.done`` (P,) marks the
+copies whose episode has ended: they stop scoring, and the engine stops once
+all are done.  ``rollout(fire)`` of such a body (the base class's) plays a
+whole command sequence through an episode, open loop.
 
 A body may also change with the growth of a stage (``for_module``: 8.2's patterns
 are presented one more per module) or be built on the networks of earlier
@@ -86,6 +88,13 @@ class Episode(ABC):
 
     sensors: torch.Tensor | None
     """The sensor values (P, n_sensors) the network hears at its next step, or None."""
+
+    done: torch.Tensor | None = None
+    """(P,) bool, the copies whose episode has ended (a fall, a goal, a time limit), or None: none ends early.
+
+    A finished copy stops scoring: the episode ignores its later commands.  The engine stops stepping
+    once every copy is done; the outputs of the steps not run are the neurons' rest output.
+    """
 
     @abstractmethod
     def step(self, fire: torch.Tensor) -> torch.Tensor | None:
@@ -145,9 +154,23 @@ class Body(ABC):
         """Sensor values (T, P, n_sensors) over the evaluation, or None without sensors."""
         return None
 
-    @abstractmethod
     def rollout(self, fire: torch.Tensor) -> Rollout:
-        """Score the commands ``fire`` (T, P, n_actuators) bool of P independent copies."""
+        """Score the commands ``fire`` (T, P, n_actuators) bool of P independent copies.
+
+        An open-loop body implements it.  A stepwise body's default plays the commands open loop
+        through an episode, once per environment (``episodes``, pooled), until every copy is done.
+        """
+        if not self.stepwise:
+            raise NotImplementedError(f"body {self.name!r} implements neither rollout nor start")
+        k = self.episodes
+        fire = fire if k == 1 else fire.repeat_interleave(k, 1)
+        steps, batch, _ = fire.shape
+        ep = self.start(batch, device=fire.device, dtype=torch.float32)
+        for t in range(steps):
+            ep.step(fire[t])
+            if ep.done is not None and bool(ep.done.all()):
+                break
+        return pool_episodes(ep.finish(), k)
 
     @property
     @abstractmethod

@@ -22,7 +22,6 @@ from torchgrow.engine import FitnessError, simulate
 from torchgrow.genome import Candidates
 from torchgrow.neurons import get_neuron
 
-
 BODIES_KEPT = 4
 """Bodies an actor keeps built, the most recently used: a rough-ground body is a new one each generation
 (its drawn terrains are part of its settings, 5.5), so an unbounded cache would grow for the whole run."""

@@ -57,7 +57,7 @@ from typing import Any
 import numpy as np
 import torch
 
-from torchgrow.bodies.base import Body, Rollout, pool_episodes
+from torchgrow.bodies.base import Body
 from torchgrow.bodies.mujoco.episode import FLIP_COS, PhysicsEpisode
 from torchgrow.bodies.mujoco.model import ModelSpec, biped_spec, build, leg_reach, quadruped_spec
 from torchgrow.bodies.mujoco.strokes import MIN_STROKES, STRIDE_SHARE, power_strokes
@@ -252,16 +252,6 @@ class PhysicsLegged(Body):
     def start(self, batch: int, *, device: torch.device, dtype: torch.dtype) -> PhysicsEpisode:
         """A new episode of ``batch`` independent copies of the body, at the start pose."""
         return PhysicsEpisode(self, batch, device=device, dtype=dtype)
-
-    def rollout(self, fire: torch.Tensor) -> Rollout:
-        """Play the commands ``fire`` (T, P, n_actuators) open loop through an episode (on each terrain)."""
-        k = self.episodes
-        fire = fire if k == 1 else fire.repeat_interleave(k, 1)
-        steps, batch, _ = fire.shape
-        ep = self.start(batch, device=fire.device, dtype=torch.float32)
-        for t in range(steps):
-            ep.step(fire[t])
-        return pool_episodes(ep.finish(), k)
 
     def leg_range(self) -> tuple[int, int] | None:
         """No ground-contact band: under physics the ground decides where a foot pushes."""
