@@ -5,9 +5,10 @@ the wrong type fails at composition, before any work, with Hydra's message
 naming the key and the value.  Ranges and cross-field rules (alpha < 1, more
 children than zero, ...) are checked next by ``torchgrow.config.validate``.
 The schemas live in the ConfigStore group ``schema/`` (``schema/body/legged``,
-``schema/body/vision``, ``schema/body/dual_gait``, ``schema/body/integration``, ``schema/body/physics``,
-``schema/neuron/{sadm,mmm,mp}``, ``schema/placement/placement``, ``schema/es/es``,
-``schema/evaluator/evaluator``),
+``schema/body/vision``, ``schema/body/dual_gait``, ``schema/body/integration``;
+``schema/body/<name>`` derived from the params of each body registered with
+them: ``mujoco_quadruped``, ``mujoco_biped``, a user's own; ``schema/neuron/{sadm,mmm,mp}``,
+``schema/placement/placement``, ``schema/es/es``, ``schema/evaluator/evaluator``),
 so they do not show up as options of the groups they check; each YAML option
 names its schema in its defaults list (``- /schema/body/biped@_here_``), and
 ``torchgrow_schema`` types the top level (``growth``, ``checkpoint``, ``seed``,
@@ -16,7 +17,7 @@ names its schema in its defaults list (``- /schema/body/biped@_here_``), and
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields, make_dataclass
+from dataclasses import dataclass, field, fields, is_dataclass, make_dataclass
 from typing import Any, List, Optional, get_args, get_origin, get_type_hints  # noqa: UP035 -- OmegaConf's generics
 
 from hydra.core.config_store import ConfigStore
@@ -84,25 +85,6 @@ class IntegrationSchema:
     networks: Optional[Any] = None  # noqa: UP045 -- null: the networks of the stages named above
 
 
-@dataclass
-class PhysicsSchema:
-    """``body=mujoco_quadruped|mujoco_biped``: MuJoCo legs on the thesis' pulse actuator (5.4, 7.3)."""
-
-    name: str = "mujoco_quadruped"
-    positions: int = 50
-    hip_range: float = 0.5
-    dof: int = 1
-    steps: int = 500
-    substeps: int = 5
-    sensors: List[str] = field(default_factory=list)  # noqa: UP006
-    threads: int = 0
-    lift_pulse: int = 1
-    lift_positions: int = 10
-    slew: int = 1
-    hip_force: float = 5.0
-    terrain: TerrainSchema = field(default_factory=lambda: TerrainSchema())  # rough ground (5.5), terrain.py
-
-
 def neuron_schema(model: NeuronModel) -> type:
     """The schema of ``neuron=<model>``: its name and an initial range (a number or [low, high]) per parameter."""
     params = [(p.name, Any, field(default_factory=lambda p=p: list(p.init))) for p in model.params]
@@ -127,6 +109,12 @@ def schema_of(cls: type, name: str, *, leading: tuple[tuple[str, type, Any], ...
     hints = get_type_hints(cls)
     out = list(leading)
     for f in fields(cls):
+        if not f.metadata.get("config", True):  # a field the config does not set (see its docstring)
+            continue
+        if is_dataclass(hints[f.name]):  # a nested settings group: its own schema, its own defaults
+            nested = schema_of(hints[f.name], f"{hints[f.name].__name__}Schema")
+            out.append((f.name, nested, field(default_factory=nested)))
+            continue
         default = f.default
         if isinstance(default, (tuple, list)):
             spec = field(default_factory=lambda d=default: list(d))
@@ -177,7 +165,8 @@ def register() -> None:
     cs.store(group="schema/body", name="vision", node=VisionSchema)
     cs.store(group="schema/body", name="dual_gait", node=DualGaitSchema)
     cs.store(group="schema/body", name="integration", node=IntegrationSchema)
-    cs.store(group="schema/body", name="physics", node=PhysicsSchema)
+    for name, params in PARAMS.items():  # the bodies registered with a params dataclass (registry.py)
+        cs.store(group="schema/body", name=name, node=body_schema(name, params))
     for model in NEURONS.values():
         cs.store(group="schema/neuron", name=model.name, node=neuron_schema(model))
     cs.store(group="schema/placement", name="placement", node=PlacementSchema)
@@ -192,15 +181,13 @@ def body_schema(name: str, params: type) -> type:
 
 
 def register_bodies() -> None:
-    """Store ``schema/body/<name>`` for every body registered with params, the installed packages' included.
+    """``register``, the installed packages' bodies loaded first (``schema/body/<name>`` for each with params).
 
     Run before a config is composed (``scripts/grow.py``, ``scripts/compare.py``): a body's YAML in the
     user's own config directory names it, ``- /schema/body/<name>@_here_``.
     """
     load_plugins()
-    cs = ConfigStore.instance()
-    for name, params in PARAMS.items():
-        cs.store(group="schema/body", name=name, node=body_schema(name, params))
+    register()
 
 
 register()

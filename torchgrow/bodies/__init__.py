@@ -15,6 +15,7 @@ from torchgrow.bodies.legged import (
     walk_max_fitness,
 )
 from torchgrow.bodies.mujoco import MujocoBiped, MujocoQuadruped, PhysicsLegged
+from torchgrow.bodies.mujoco.params import PhysicsParams
 from torchgrow.bodies.registry import (
     BODIES,
     ENTRY_POINTS,
@@ -36,10 +37,10 @@ for _name, _factory in {
     "legged": LeggedBody,
     "vision": VisionBody,
     "dual_gait": DualGaitBody,
-    "mujoco_quadruped": MujocoQuadruped,
-    "mujoco_biped": MujocoBiped,
 }.items():
     register_body(_name, _factory)
+register_body("mujoco_quadruped", MujocoQuadruped, PhysicsParams)
+register_body("mujoco_biped", MujocoBiped, PhysicsParams)
 # "integration" is registered by torchgrow.growth.parts, which builds its parts with the engine (8.3)
 
 

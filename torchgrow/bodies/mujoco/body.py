@@ -60,10 +60,9 @@ import torch
 from torchgrow.bodies.base import Body
 from torchgrow.bodies.mujoco.episode import FLIP_COS, PhysicsEpisode
 from torchgrow.bodies.mujoco.model import ModelSpec, biped_spec, build, leg_reach, quadruped_spec
+from torchgrow.bodies.mujoco.params import SENSORS, PhysicsParams
 from torchgrow.bodies.mujoco.strokes import MIN_STROKES, STRIDE_SHARE, power_strokes
-from torchgrow.bodies.mujoco.terrain import TerrainPlan, gravity, half_height, slope_of, tile_names, tile_tops
-
-SENSORS = ("hip", "contact", "tilt")
+from torchgrow.bodies.mujoco.terrain import gravity, half_height, slope_of, tile_names, tile_tops
 
 NEEDS = "the physics bodies need MuJoCo >= 4.0: pip install 'torchgrow[mujoco]'"
 
@@ -91,66 +90,31 @@ class PhysicsLegged(Body):
     spec_of = staticmethod(quadruped_spec)
     dofs: tuple[int, ...] = (1, 2)
 
-    def __init__(
-        self,
-        *,
-        positions: int = 50,
-        hip_range: float = 0.5,
-        dof: int = 1,
-        steps: int = 500,
-        substeps: int = 5,
-        sensors: list[str] | tuple[str, ...] = (),
-        threads: int = 0,
-        lift_pulse: int = 1,
-        lift_positions: int = 10,
-        slew: int = 1,
-        hip_force: float = 5.0,
-        terrain: dict[str, Any] | TerrainPlan | None = None,
-        terrains: list[int] | tuple[int, ...] | None = None,
-    ) -> None:
+    def __init__(self, params: PhysicsParams | None = None, **settings: Any) -> None:
+        """The body of ``params`` (or of the keyword ``settings``, checked by ``PhysicsParams``)."""
+        if params is not None and settings:
+            raise TypeError(f"body {self.name!r}: give its params or its settings, not both")
         if not mujoco_available():
             raise ValueError(NEEDS)
-        if isinstance(positions, bool) or not isinstance(positions, int) or positions < 2:
-            raise ValueError(f"positions={positions!r}: expected an integer >= 2 (the thesis' actuators: 50, 180)")
-        if not 0.05 <= hip_range <= 1.2:
-            raise ValueError(f"hip_range={hip_range}: expected radians in [0.05, 1.2]")
-        if dof not in self.dofs:
+        p = params if params is not None else PhysicsParams(**settings)
+        if p.dof not in self.dofs:
             allowed = " or ".join(map(str, self.dofs))
-            raise ValueError(f"dof={dof}: body {self.name!r} takes {allowed} (1: hip + passive knee; 2: + lift)")
-        if steps < 1:
-            raise ValueError(f"steps must be >= 1, got {steps}")
-        if substeps < 1:
-            raise ValueError(f"substeps={substeps}: expected an integer >= 1 (physics steps per network step)")
-        if threads < 0:
-            raise ValueError(f"threads={threads}: expected >= 0 (0: one per CPU)")
-        if lift_pulse not in (0, 1):
-            raise ValueError(f"lift_pulse={lift_pulse}: expected 1 (a fired output lifts the leg) or 0 (a silent one)")
-        if isinstance(lift_positions, bool) or not isinstance(lift_positions, int) or lift_positions < 1:
-            raise ValueError(f"lift_positions={lift_positions!r}: expected an integer >= 1 (steps to a full lift)")
-        if isinstance(slew, bool) or not isinstance(slew, int) or not 1 <= slew <= positions:
-            raise ValueError(f"slew={slew!r}: expected an integer in [1, positions={positions}] (positions a step)")
-        if isinstance(hip_force, bool) or not 0.05 <= hip_force <= 20.0:
-            raise ValueError(f"hip_force={hip_force!r}: expected the hip servo's torque limit in [0.05, 20] N m")
-        self.lift_positions, self.slew, self.hip_force = lift_positions, slew, float(hip_force)
-        unknown = [s for s in sensors if s not in SENSORS]
-        if unknown or len(set(sensors)) != len(sensors):
-            raise ValueError(f"sensors={list(sensors)}: expected distinct names from {', '.join(SENSORS)}")
-        self.positions, self.hip_range, self.dof = positions, float(hip_range), dof
-        self.steps, self.substeps, self.threads, self.lift_pulse = steps, substeps, threads, int(lift_pulse)
-        self.sensors = tuple(sensors)
-        self.terrain = terrain if isinstance(terrain, TerrainPlan) else TerrainPlan(**dict(terrain or {}))
+            raise ValueError(f"dof={p.dof}: body {self.name!r} takes {allowed} (1: hip + passive knee; 2: + lift)")
+        self.params = p
+        self.positions, self.hip_range, self.dof = p.positions, p.hip_range, p.dof
+        self.steps, self.substeps, self.threads, self.lift_pulse = p.steps, p.substeps, p.threads, p.lift_pulse
+        self.lift_positions, self.slew, self.hip_force = p.lift_positions, p.slew, p.hip_force
+        self.sensors, self.terrain = p.sensors, p.terrain
         self.spec: ModelSpec = replace(
-            self.spec_of(dof, self.hip_range), terrain=self.terrain, hip_force=self.hip_force
+            self.spec_of(self.dof, self.hip_range), terrain=self.terrain, hip_force=self.hip_force
         )
         self.terrains: tuple[int, ...] = self.terrain.holdout_seeds() if self.terrain.rough else ()
-        if terrains is not None:  # a drawn copy rebuilt elsewhere (an evaluator's actor): its terrains
-            if not self.terrain.rough or not terrains:
-                raise ValueError(f"terrains={list(terrains)}: only a body on rough ground stands on given terrains")
-            self.terrains = tuple(int(t) for t in terrains)
+        if p.terrains is not None:  # a drawn copy rebuilt elsewhere (an evaluator's actor): its terrains
+            self.terrains = p.terrains
         self.episodes = len(self.terrains) or 1
         self.legs = tuple(leg.name for leg in self.spec.legs)
         n = len(self.legs)
-        self.n_actuators = n * dof
+        self.n_actuators = n * self.dof
         self.n_sensors = sum({"hip": n, "contact": n, "tilt": 2}[s] for s in self.sensors)
         self._model = None
         self._batches: dict[int, Any] = {}
@@ -204,6 +168,7 @@ class PhysicsLegged(Body):
         drawn = copy.copy(self)
         drawn.terrains = self.terrain.draw(generator)
         drawn.episodes = len(drawn.terrains)
+        drawn.params = replace(self.params, terrains=drawn.terrains)
         return drawn
 
     def on_terrains(self, seeds: tuple[int, ...]) -> PhysicsLegged:
@@ -212,6 +177,7 @@ class PhysicsLegged(Body):
             raise ValueError(f"body {self.name!r} is on flat ground (terrain.bumps and terrain.slope are 0)")
         placed = copy.copy(self)
         placed.terrains, placed.episodes = tuple(seeds), len(seeds)
+        placed.params = replace(self.params, terrains=placed.terrains)
         return placed
 
     def __getstate__(self) -> dict:
