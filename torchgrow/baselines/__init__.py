@@ -26,6 +26,12 @@ anything runs.  Every method scores through the batched engine's ``simulate``
 (closed loop on a ``stepwise`` physics body, its sensors included) except
 ``cpg``, which plays its commands open loop through ``body.rollout``.
 
+On rough ground (``mujoco_trot_rough``: growth's flat stage, then its rough
+stage; the peers on the rough body alone) every method trains on terrains
+drawn per generation from a generator seeded with the run's seed, the budget
+counts episodes, and every final controller is scored on the held-out terrains
+(``ground.py``).
+
 The peers ``cma`` and ``neat-python`` are the optional extra ``baselines``.
 """
 
@@ -55,7 +61,7 @@ class Method:
     name: str
     description: str
     run: Callable[..., BaselineResult]
-    first_batch: Callable[[Task], int]
+    first_batch: Callable[[Task], int]  # its first generation, in the budget's unit (``Task.budget_unit``)
     needs: str | None = None  # the optional package it imports
     cannot: Callable[[Task], str | None] | None = None  # why it cannot run a task, None if it can
 
@@ -69,13 +75,19 @@ class Method:
 
 
 def _es_first(task: Task) -> int:
-    return task.settings.es.mu + task.settings.es.lam
+    return task.cost(task.settings.es.mu + task.settings.es.lam)
+
+
+def _grow_first(task: Task) -> int:
+    """Growth's first generation: its first stage's first population."""
+    es = task.stages[0].es
+    return task.cost(es.mu + es.lam, stage=0)
 
 
 METHODS: dict[str, Method] = {
     m.name: m
     for m in (
-        Method("grow", "torchgrow, the experiment's module plan", run_grow, _es_first),
+        Method("grow", "torchgrow, the experiment's module plan", run_grow, _grow_first),
         Method(
             "fixed_es",
             "thesis ES, fixed network of the grown size",
@@ -92,28 +104,28 @@ METHODS: dict[str, Method] = {
             "cmaes",
             "CMA-ES, fixed network of the grown size, all connections on",
             lambda task, **kw: run_cmaes(task, n=task.grown_size, method="cmaes", **kw),
-            lambda task: CMA_POPSIZE,
+            lambda task: task.cost(CMA_POPSIZE),
             needs="cma",
         ),
         Method(
             "neat",
             "NEAT (neat-python), recurrent, its own sigmoid nodes",
             lambda task, **kw: run_neat(task, kind="sigmoid", method="neat", **kw),
-            lambda task: NEAT_POP_SIZE,
+            lambda task: task.cost(NEAT_POP_SIZE),
             needs="neat",
         ),
         Method(
             "neat_sadm",
             "NEAT (neat-python), recurrent, SADM neurons as nodes",
             lambda task, **kw: run_neat(task, kind="sadm", method="neat_sadm", **kw),
-            lambda task: NEAT_POP_SIZE,
+            lambda task: task.cost(NEAT_POP_SIZE),
             needs="neat",
         ),
         Method(
             "cpg",
             "open-loop CPG, one period, per-leg phase/centre/amplitude, IPOP-CMA-ES",
             run_cpg,
-            lambda task: cpg_layout(task.body).popsize,
+            lambda task: task.cost(cpg_layout(task.body).popsize),
             needs="cma",
             cannot=lambda task: cpg_unsupported(task.body),
         ),

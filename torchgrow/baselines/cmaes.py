@@ -29,6 +29,10 @@ same neuron model, but evolved by CMA-ES instead of the thesis' ES:
   ``numpy`` Generator seeded with the run's seed (cma reads seed 0 as "seed from
   the clock", so seeds are drawn >= 1).  cma draws from numpy's global
   generator; its state is saved and restored around the run.
+* **Rough ground** (5.5).  Each generation is scored on terrains drawn from a
+  torch generator seeded with the run's seed (``Draws``); the final controller,
+  the best candidate seen (on its generation's terrains), is scored on the
+  held-out terrains.
 """
 
 from __future__ import annotations
@@ -42,9 +46,10 @@ import numpy as np
 import torch
 
 from torchgrow.baselines.fixed import fixed_spec
+from torchgrow.baselines.ground import Draws, per_episode
 from torchgrow.baselines.result import BaselineResult, Recorder
 from torchgrow.baselines.task import Task
-from torchgrow.engine import evaluate
+from torchgrow.engine import evaluate, simulate
 from torchgrow.genome import GenomeSpec, Population
 
 POPSIZE = 100
@@ -120,11 +125,13 @@ def run_cmaes(
     t0 = time.perf_counter()
     spec = fixed_spec(task, n)
     device = torch.device(task.settings.device)
-    rec = Recorder(budget=budget, max_fitness=task.max_fitness)
+    rec = Recorder(budget=budget, max_fitness=task.max_fitness, episodes=task.episodes())
     if not rec.room_for(popsize):
-        raise ValueError(f"budget={budget}: one CMA-ES generation needs {popsize} evaluations")
+        raise ValueError(f"budget={budget}: one CMA-ES generation needs {rec.cost(popsize)} {rec.unit}")
     mid, half, z_lo, z_hi = _scaling(spec)
     status = torch.ones(popsize, spec.n_status, dtype=torch.bool, device=device)
+    draws = Draws(task.body, seed)
+    best: list[Any] = [-float("inf"), None]  # the best candidate seen: its fitness and genes
     rng = np.random.default_rng(seed)
     saved = np.random.get_state()
     restarts = -1
@@ -136,12 +143,20 @@ def run_cmaes(
             opts = cma_options(rng, popsize, [list(z_lo), list(z_hi)])
 
             def score(z: np.ndarray) -> torch.Tensor:
-                genes = torch.as_tensor(mid + half * z, dtype=torch.float32, device=device)
-                return evaluate(spec, Population(spec.clamp(genes), status), task.body)
+                genes = spec.clamp(torch.as_tensor(mid + half * z, dtype=torch.float32, device=device))
+                fitness = evaluate(spec, Population(genes, status), draws())
+                top = int(fitness.argmax())
+                if float(fitness[top]) > best[0]:
+                    best[:] = [float(fitness[top]), genes[top : top + 1]]
+                return fitness
 
             cma_run(cma, x0, sigma0, opts, rec=rec, popsize=popsize, score=score, stops=stops)
     finally:
         np.random.set_state(saved)
+    held_out = None
+    if task.held_out:
+        sim = simulate(spec.decode(Population(best[1], status[:1])), spec.model, task.body)
+        held_out = per_episode(sim.fitness, sim.extras)
     return rec.result(
         method=method,
         task=task.name,
@@ -150,4 +165,5 @@ def run_cmaes(
         connections=spec.n_status,
         wall_s=time.perf_counter() - t0,
         extra={"popsize": popsize, "restarts": restarts, "genes": spec.n_real, "stops": stops},
+        held_out=held_out,
     )

@@ -69,7 +69,9 @@ restart takes what is left of the budget if the doubled population no longer
 fits.  **Seeding**: every start point and cma ``seed`` option is drawn from a
 ``numpy`` Generator seeded with the run's seed (cma seeds are >= 1: it reads 0
 as "seed from the clock"); cma's use of numpy's global generator is saved and
-restored around the run.
+restored around the run.  **Rough ground** (5.5): each generation is scored on
+terrains drawn from a torch generator seeded with the run's seed (``Draws``),
+and the best CPG seen (on its generation's terrains) on the held-out terrains.
 """
 
 from __future__ import annotations
@@ -83,6 +85,7 @@ import numpy as np
 import torch
 
 from torchgrow.baselines.cmaes import cma_options, cma_run
+from torchgrow.baselines.ground import Draws, per_episode
 from torchgrow.baselines.result import BaselineResult, Recorder
 from torchgrow.baselines.task import Task
 from torchgrow.bodies.base import Body
@@ -257,16 +260,16 @@ def _named(params: torch.Tensor, lay: Layout) -> dict[str, Any]:
 
 
 class _Scorer:
-    """CMA-ES's fitness function: CMA coordinates scored as CPGs on the body, the best parameters kept (6.5)."""
+    """CMA-ES's fitness function: CMA coordinates scored as CPGs on each generation's body, the best kept (6.5)."""
 
-    def __init__(self, lay: Layout, body: Body, device: torch.device) -> None:
-        self.lay, self.body, self.device = lay, body, device
+    def __init__(self, lay: Layout, draws: Draws, device: torch.device) -> None:
+        self.lay, self.draws, self.device = lay, draws, device
         self.best: tuple[float, torch.Tensor | None] = (-float("inf"), None)
 
     def __call__(self, z: np.ndarray) -> torch.Tensor:
         """Fitness (P,) of the candidates ``z`` (P, genes) in CMA-ES coordinates."""
         params = decode(z, self.lay)
-        fitness = evaluate_cpg(params, self.lay, self.body, device=self.device)
+        fitness = evaluate_cpg(params, self.lay, self.draws(), device=self.device)
         top = int(fitness.argmax())
         if float(fitness[top]) > self.best[0]:
             self.best = (float(fitness[top]), params[top])
@@ -285,7 +288,7 @@ def _ipop(
     pops: list[int] = []
     stops: dict[str, int] = {}
     while True:
-        pop = min(base * 2 ** len(pops), rec.remaining)
+        pop = min(base * 2 ** len(pops), rec.candidates_left)
         if pop < base or not rec.room_for(pop):
             break
         pops.append(pop)
@@ -313,10 +316,11 @@ def run_cpg(
     base = lay.popsize if popsize is None else popsize
     if base < 2:
         raise ValueError(f"popsize={base}: CMA-ES needs at least 2 candidates a generation")
-    rec = Recorder(budget=budget, max_fitness=task.max_fitness)
+    rec = Recorder(budget=budget, max_fitness=task.max_fitness, episodes=task.episodes())
     if not rec.room_for(base):
-        raise ValueError(f"budget={budget}: one CMA-ES generation of the CPG needs {base} evaluations")
-    score = _Scorer(lay, body, torch.device(task.settings.device))
+        raise ValueError(f"budget={budget}: one CMA-ES generation of the CPG needs {rec.cost(base)} {rec.unit}")
+    device = torch.device(task.settings.device)
+    score = _Scorer(lay, Draws(body, seed), device)
     rng = np.random.default_rng(seed)
     saved = np.random.get_state()
     try:
@@ -324,6 +328,10 @@ def run_cpg(
     finally:
         np.random.set_state(saved)
     best = score.best[1]
+    held_out = None
+    if task.held_out and best is not None:
+        roll = body.rollout(cpg_fire(best[None].to(device), lay))
+        held_out = per_episode(roll.fitness, roll.extras)
     return rec.result(
         method=method,
         task=task.name,
@@ -341,4 +349,5 @@ def run_cpg(
             "stops": stops,
             "best": None if best is None else _named(best, lay),
         },
+        held_out=held_out,
     )

@@ -4,7 +4,11 @@ Each method's line is the median over its seeds of the best fitness so far,
 its band the range (min to max).  A run that stopped early (it reached the
 maximum) keeps its final best up to the budget.  A body with no known maximum
 (a physics body) gets no maximum lines and a y axis fitted to the curves
-(fitness may be negative: metres backwards).
+(fitness may be negative: metres backwards).  On rough ground (runs with a
+held-out score) the curves are the best mean over each generation's drawn
+training terrains, and the axes say so: the held-out scores are the table's,
+not the figure's; a run with no point on its last stage's ground (growth cut
+in its flat stage) has no curve.
 """
 
 from __future__ import annotations
@@ -46,9 +50,13 @@ def comparison_figure(
     """
     budget = max(r.budget for r in results)
     top = results[0].max_fitness
+    drawn = any(r.held_out is not None for r in results)
     grid = np.linspace(0, budget, points)
     fig, ax = plt.subplots(figsize=(10, 4.5), dpi=100)
-    for k, (method, runs) in enumerate(by_method(results).items()):
+    for k, (method, every) in enumerate(by_method(results).items()):
+        runs = [r for r in every if r.curve]
+        if not runs:
+            continue
         values = np.stack([best_on_grid(r.curve, grid) for r in runs])
         have = ~np.isnan(values).all(0)  # grid points after some run's first batch
         x, v = grid[have], values[:, have]
@@ -60,8 +68,13 @@ def comparison_figure(
         ax.axhline(REACHED_SHARE * top, color="grey", ls=":", lw=1, label=f"{100 * REACHED_SHARE:g}% of maximum")
         ax.set_ylim(0, 1.05 * top)
     ax.set_xlim(0, budget)
-    ax.set_xlabel("evaluations (simulated candidates)")
-    ax.set_ylabel("best fitness so far" + (f" ({unit})" if unit else ""))
+    where = f" ({unit})" if unit else ""
+    if drawn:
+        ax.set_xlabel("episodes simulated (candidates x the terrains each is scored on)")
+        ax.set_ylabel(f"best so far on drawn training terrains{where}\n(not held out)")
+    else:
+        ax.set_xlabel("evaluations (simulated candidates)")
+        ax.set_ylabel("best fitness so far" + where)
     if ceiling:
         share = ax.secondary_yaxis("right", functions=(lambda d: 100 * d / ceiling, lambda p: p * ceiling / 100))
         share.set_ylabel("% of the kinematic ceiling")

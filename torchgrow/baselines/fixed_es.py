@@ -5,23 +5,34 @@ The baseline the thesis argues against (6.5): a fixed, fully recurrent network
 are all evolved together by the (mu + lambda) ES of 5.3 with the task's
 settings (thesis defaults: mu 100, lambda 600) and the task's neuron model
 (SADM in the gait tasks).  The ES, the gene layout and the batched evaluation
-are torchgrow's own (``MuPlusLambda``, ``GenomeSpec``, ``evaluate``); only the
-network is not grown.  The first population holds mu + lambda genomes, every
-later generation lambda children; the run stops when the next generation
-would exceed the budget or the maximum is reached.
+are torchgrow's own: the fixed network is the first module of an empty
+network, so its generations are growth's own (``first_population``,
+``next_generation``); only the network is not grown.  The first population
+holds mu + lambda genomes, every later generation lambda children; the run
+stops when the next generation would exceed the budget or the maximum is
+reached.
+
+On rough ground (5.5) each generation is scored on terrains drawn from the
+ES' generator and the elite is scored again on them beside its children,
+exactly as in growth's rough stage (those rescorings count against the
+budget); the final elite is scored on the held-out terrains.
 """
 
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 
 import torch
 
 from torchgrow.baselines.fixed import fixed_spec
+from torchgrow.baselines.ground import per_episode
 from torchgrow.baselines.result import BaselineResult, Recorder
 from torchgrow.baselines.task import Task
-from torchgrow.engine import evaluate
+from torchgrow.engine import simulate
 from torchgrow.es import MuPlusLambda
+from torchgrow.growth import ModuleProgress
+from torchgrow.growth.module import first_population, next_generation
 
 
 def run_fixed_es(
@@ -29,29 +40,35 @@ def run_fixed_es(
 ) -> BaselineResult:
     """Evolve a fixed network of ``n`` neurons on ``task`` with the thesis' ES for ``budget`` evaluations (6.5)."""
     t0 = time.perf_counter()
-    es = es or task.settings.es
+    stage = replace(task.settings.stages[0], es=es or task.settings.es)
+    es = stage.es
     spec = fixed_spec(task, n)
-    device = torch.device(task.settings.device)
-    rec = Recorder(budget=budget, max_fitness=task.max_fitness)
+    device = task.settings.device
+    rec = Recorder(budget=budget, max_fitness=task.max_fitness, episodes=task.episodes())
     if not rec.room_for(es.mu + es.lam):
-        raise ValueError(f"budget={budget}: the ES' first population alone needs {es.mu + es.lam} evaluations")
-    generator = torch.Generator(device=device).manual_seed(seed)
-    pop = es.init(spec, generator, device)
-    fitness = evaluate(spec, pop, task.body)
+        first = rec.cost(es.mu + es.lam)
+        raise ValueError(f"budget={budget}: the ES' first population alone needs {first} {rec.unit}")
+    generator = torch.Generator(device=torch.device(device)).manual_seed(seed)
+    pop, fitness, state = first_population(spec, stage, task.body, generator, device, "fixed network, generation 0")
     rec.record(len(pop), float(fitness.max()))
-    state = es.tell(None, pop, fitness)
-    while rec.room_for(es.lam):
-        children = es.ask(state, spec, generator)
-        fitness = evaluate(spec, children, task.body)
-        rec.record(len(children), float(fitness.max()))
-        state = es.tell(state, children, fitness)
-    connections = int(state.parents.status[0].sum())
+    cur = ModuleProgress(index=0, size=n, es=state, evaluations=len(pop))
+    generation = es.lam + (es.mu if task.held_out else 0)  # the elite rescored on each draw
+    while rec.room_for(generation):
+        before = cur.evaluations
+        next_generation(cur, spec, stage, task.body, generator)
+        rec.record(cur.evaluations - before, cur.es.best_fitness)
+    elite = cur.es.parents.take(torch.tensor([0], device=cur.es.parents.real.device))
+    held_out = None
+    if task.held_out:
+        sim = simulate(spec.decode(elite), spec.model, task.body)
+        held_out = per_episode(sim.fitness, sim.extras)
     return rec.result(
         method=method,
         task=task.name,
         seed=seed,
         neurons=n,
-        connections=connections,
+        connections=int(elite.status[0].sum()),
         wall_s=time.perf_counter() - t0,
         extra={"mu": es.mu, "lam": es.lam},
+        held_out=held_out,
     )

@@ -1,22 +1,33 @@
-"""``grow``: torchgrow itself, the task's experiment config grown module by module (thesis 5.6, 6.2, 6.3).
+"""``grow``: torchgrow itself, the task's experiment config grown module by module (thesis 5.5, 5.6, 6.2, 6.3).
 
 ``grow_network`` runs the task's validated settings unchanged (the thesis' ES,
-module plan and stopping rules); hooks record the best fitness after every
-generation against the evaluations spent.  Growth stops by its own rules (the
-plan ends, ``patience`` modules bring no gain, or the maximum is reached) or
-when the shared evaluation budget cannot hold its next generation: a module's
-next lambda children (checked after each generation, while the module has
-generations left and has not reached the maximum) or a new module's first
-mu + lambda genomes (checked when the module is announced, before any of it is
-evaluated).  With the default budget (the plan's own maximum,
-``Task.plan_budget``) the budget never cuts growth short, unless the plan
-restarts stalled modules (``growth.restarts``): a restart's fresh population is
-not in the plan's budget, so growth then spends what the peers spend and no more
-(the MuJoCo trot).
+module plan and stopping rules; a curriculum's every stage, as
+``scripts/grow.py +experiment=NAME`` does); an observer records the best
+fitness after every generation against the evaluations spent.  Growth stops by
+its own rules (the plan ends, ``patience`` modules bring no gain, or the
+maximum is reached) or when the shared evaluation budget cannot hold its next
+generation: a module's next generation (checked after each generation, while
+the module has generations left and has not reached the maximum) or a new
+module's first mu + lambda genomes (checked when the module is announced,
+before any of it is evaluated).  With the default budget (the plan's own
+maximum, ``Task.plan_budget``) the budget never cuts growth short, unless the
+plan restarts stalled modules (``growth.restarts``): a restart's fresh
+population is not in the plan's budget, so growth then spends what the peers
+spend and no more (the MuJoCo trot).
 
 Neurons and connections are those of the grown network; a run cut by the budget
 in the middle of a module counts that module's neurons (and its best genome's
 connections) only if the module had already raised the best fitness.
+
+**Rough ground** (``Task.held_out``, ``mujoco_trot_rough``): the budget counts
+episodes, a flat-stage candidate 1, a rough-stage candidate (the elite rescored
+on each draw included) ``terrain.episodes``.  The curve holds the last stage's
+generations only, each the best mean over its drawn terrains: the flat stage's
+episodes are spent (``Recorder.spend``) but are on other ground.  The final
+network (a module cut by the budget frozen in as growth freezes one) is scored
+on the held-out terrains, hearing the body's every sensor (5.5: the frozen
+modules hear what they were grown with); its neurons and connections are the
+table's.
 """
 
 from __future__ import annotations
@@ -26,58 +37,104 @@ from typing import Any
 
 import torch
 
+from torchgrow.baselines.ground import per_episode
 from torchgrow.baselines.result import BaselineResult, BudgetSpent, Recorder
 from torchgrow.baselines.task import Task
+from torchgrow.engine import simulate_network
 from torchgrow.es import ESState
-from torchgrow.growth import Hooks, ModuleRecord, grow_network
+from torchgrow.growth import GrowthObserver, GrowthState, ModuleRecord, grow_network
+from torchgrow.growth.module import finish_module, module_spec
+from torchgrow.growth.stage import module_body
 from torchgrow.network import ModularNetwork
+from torchgrow.settings import Settings, Stage
+
+
+class _Budget(GrowthObserver):
+    """Growth's generations counted against the budget (in the stage's cost a candidate), cut when one won't fit."""
+
+    def __init__(self, task: Task, settings: Settings, rec: Recorder) -> None:
+        self.task, self.settings, self.rec = task, settings, rec
+        self.state: GrowthState | None = None  # the run's live state (the loop mutates the one it checkpoints)
+        self.stage = 0
+        self.seen = 0  # the current module's evaluations already recorded
+        self.size = 0
+        self.es: ESState | None = None
+        self.frozen: dict[str, Any] = {"neurons": 0, "connections": 0, "best": -float("inf"), "modules": 0}
+
+    @property
+    def _st(self) -> Stage:
+        return self.settings.stages[self.stage]
+
+    def checkpoint(self, state: GrowthState, generator: torch.Generator) -> None:
+        self.state = state
+
+    def stage_started(self, index: int, stage: Stage) -> None:
+        self.stage = index
+        if self.rec.counts_episodes:
+            self.rec.episodes = self.task.episodes(index) or 1
+
+    def module_started(self, index: int, size: int, generations: int) -> None:
+        self.size, self.es, self.seen = size, None, 0
+        first = self._st.es.mu + self._st.es.lam
+        if self.rec.remaining < self.rec.cost(first):
+            raise BudgetSpent(f"{self.rec.remaining} {self.rec.unit} left, a new module needs {self.rec.cost(first)}")
+
+    def generation(self, step: int, module_gen: int, es: ESState, fitness: torch.Tensor, evals_per_s: float) -> None:
+        self.es = es
+        assert self.state is not None and self.state.current is not None
+        batch, self.seen = self.state.current.evaluations - self.seen, self.state.current.evaluations
+        if self.stage == len(self.settings.stages) - 1:
+            self.rec.record(batch, max(float(fitness.max()), es.best_fitness))
+        else:  # an earlier stage's ground: budget spent, no point on the last stage's curve
+            self.rec.spend(batch)
+        st, ground = self._st, self.task.grounds[self.stage]
+        top = st.body.max_fitness
+        below_max = top is None or es.best_fitness < top  # no known maximum: only the plan ends a module
+        goes_on = module_gen < st.growth.generations and below_max
+        lam = st.es.lam + (st.es.mu if ground.drawn else 0)  # the elite is rescored on each new draw
+        need = self.rec.cost(lam)
+        if goes_on and self.rec.remaining < need:
+            raise BudgetSpent(f"{self.rec.remaining} {self.rec.unit} left, the next generation needs {need}")
+
+    def module_finished(self, record: ModuleRecord, network: ModularNetwork) -> None:
+        self.frozen.update(
+            neurons=network.n_neurons,
+            connections=network.n_connections(),
+            best=max(self.frozen["best"], record.best_fitness),
+            modules=len(network.growth_modules),
+        )
+        self.es = None
+
+    def final_network(self) -> ModularNetwork:
+        """The network growth leaves: a module the budget cut is frozen in (or discarded) as growth would do it."""
+        state = self.state
+        assert state is not None
+        if state.current is not None:
+            stage = self.settings.stages[state.stage]
+            finish_module(state, module_spec(state, stage, state.current.size, module_body(state, stage)))
+        return state.network
 
 
 def run_grow(task: Task, *, seed: int, budget: int, method: str = "grow") -> BaselineResult:
     """Grow a controller for ``task`` with its experiment config, within ``budget`` evaluations (5.6)."""
     t0 = time.perf_counter()
     settings = task.with_seed(seed)
-    first, lam = settings.es.mu + settings.es.lam, settings.es.lam
-    plan = settings.growth
-    top = task.max_fitness
-    rec = Recorder(budget=budget, max_fitness=top)
+    first = settings.es.mu + settings.es.lam
+    rec = Recorder(budget=budget, max_fitness=task.max_fitness, episodes=task.episodes(0))
     if not rec.room_for(first):
-        raise ValueError(f"budget={budget}: a module's first population alone needs {first} evaluations")
-    frozen: dict[str, Any] = {"neurons": 0, "connections": 0, "best": -float("inf"), "modules": 0}
-    current: dict[str, Any] = {"size": 0, "es": None}
-
-    def on_module_start(index: int, size: int, generations: int) -> None:
-        current["size"], current["es"] = size, None
-        if rec.remaining < first:
-            raise BudgetSpent(f"{rec.remaining} evaluations left, a new module needs {first}")
-
-    def on_generation(step: int, module_gen: int, es: ESState, fitness: torch.Tensor, evals_per_s: float) -> None:
-        current["es"] = es
-        rec.record(len(fitness), max(float(fitness.max()), es.best_fitness))
-        below_max = top is None or es.best_fitness < top  # no known maximum: only the plan ends a module
-        goes_on = module_gen < plan.generations and below_max
-        if goes_on and rec.remaining < lam:
-            raise BudgetSpent(f"{rec.remaining} evaluations left, the next generation needs {lam}")
-
-    def on_module(record: ModuleRecord, network: ModularNetwork) -> None:
-        frozen.update(
-            neurons=network.n_neurons,
-            connections=network.n_connections(),
-            best=max(frozen["best"], record.best_fitness),
-            modules=len(network.growth_modules),
-        )
-        current["es"] = None
-
+        raise ValueError(f"budget={budget}: a module's first population alone needs {rec.cost(first)} {rec.unit}")
+    watch = _Budget(task, settings, rec)
     cut = False
     try:
-        hooks = Hooks(module_started=on_module_start, generation=on_generation, module_finished=on_module)
-        grow_network(settings, observers=[hooks])
+        grow_network(settings, observers=[watch])
     except BudgetSpent:
         cut = True
+    if task.held_out:
+        return _held_out(task, watch, seed=seed, method=method, cut=cut, t0=t0)
+    frozen, es = watch.frozen, watch.es
     neurons, connections = frozen["neurons"], frozen["connections"]
-    es = current["es"]
     if cut and es is not None and es.best_fitness > frozen["best"]:
-        neurons += current["size"]
+        neurons += watch.size
         connections += int(es.parents.status[0].sum())
     return rec.result(
         method=method,
@@ -87,4 +144,30 @@ def run_grow(task: Task, *, seed: int, budget: int, method: str = "grow") -> Bas
         connections=connections,
         wall_s=time.perf_counter() - t0,
         extra={"modules": frozen["modules"] + (1 if neurons > frozen["neurons"] else 0), "cut_by_budget": cut},
+    )
+
+
+def _held_out(task: Task, watch: _Budget, *, seed: int, method: str, cut: bool, t0: float) -> BaselineResult:
+    """The run's result on a held-out task: its final network scored on the body's held-out terrains (5.5)."""
+    network = watch.final_network()
+    body = task.body
+    if network.n_sensors > body.n_sensors:
+        heard = network.n_sensors
+        raise ValueError(f"the grown network hears {heard} sensors, body {body.name!r} has {body.n_sensors}")
+    network.n_sensors = body.n_sensors  # a run cut before the last stage: its modules hear what they were grown with
+    sim = simulate_network(network, body, device=watch.settings.device)
+    assert watch.state is not None
+    return watch.rec.result(
+        method=method,
+        task=task.name,
+        seed=seed,
+        neurons=network.n_neurons,
+        connections=network.n_connections(),
+        wall_s=time.perf_counter() - t0,
+        extra={
+            "modules": len(network.growth_modules),
+            "cut_by_budget": cut,
+            "stage": task.stages[watch.state.stage].name,
+        },
+        held_out=per_episode(sim.fitness, sim.extras),
     )

@@ -31,7 +31,10 @@ then only the budget stops it).  Configuration: the bundled ``neat.cfg`` (neat-p
 usual recurrent settings), filled in from the task and the unit kind.
 **Seeding.** neat-python draws from Python's ``random`` module; the adapter seeds
 it with the run's seed just before ``neat.Population`` is made and restores the
-module's previous state afterwards.
+module's previous state afterwards.  **Rough ground** (5.5): each generation
+(every genome, the elites again) is scored on terrains drawn from a torch
+generator seeded with the run's seed (``Draws``), and the best genome seen (on
+its generation's terrains) on the held-out terrains.
 """
 
 from __future__ import annotations
@@ -44,10 +47,10 @@ from typing import Any
 
 import torch
 
+from torchgrow.baselines.ground import Draws, per_episode
 from torchgrow.baselines.neat_units import Units, units
 from torchgrow.baselines.result import BaselineResult, BudgetSpent, Recorder
 from torchgrow.baselines.task import Task
-from torchgrow.bodies.base import Body
 from torchgrow.engine import simulate
 
 CONFIG_TEMPLATE = Path(__file__).with_name("neat.cfg")
@@ -95,8 +98,8 @@ def neat_config(
 class _Scorer:
     """neat-python's fitness function: a generation's genomes scored as one batch on the body, in budget (6.5)."""
 
-    def __init__(self, rec: Recorder, u: Units, body: Body, device: torch.device) -> None:
-        self.rec, self.u, self.body, self.device = rec, u, body, device
+    def __init__(self, rec: Recorder, u: Units, draws: Draws, device: torch.device) -> None:
+        self.rec, self.u, self.draws, self.device = rec, u, draws, device
         self.best: Any = None
 
     def __call__(self, genomes: list[tuple[int, Any]], cfg: Any) -> None:
@@ -105,7 +108,7 @@ class _Scorer:
         if not rec.room_for(len(genomes)):
             raise BudgetSpent(f"{rec.remaining} evaluations left, a generation needs {len(genomes)}")
         batch = [g for _, g in genomes]
-        fitness = simulate(self.u.to_candidates(batch, cfg, device=self.device), self.u.model, self.body).fitness
+        fitness = simulate(self.u.to_candidates(batch, cfg, device=self.device), self.u.model, self.draws()).fitness
         values = fitness.double().cpu().tolist()
         for g, f in zip(batch, values, strict=True):
             g.fitness = f
@@ -160,12 +163,17 @@ def run_neat(
         kind=u,
         template=template,
     )
-    rec = Recorder(budget=budget, max_fitness=task.max_fitness)
+    rec = Recorder(budget=budget, max_fitness=task.max_fitness, episodes=task.episodes())
     if not rec.room_for(pop_size):
-        raise ValueError(f"budget={budget}: one NEAT generation needs {pop_size} evaluations")
-    score = _Scorer(rec, u, body, torch.device(task.settings.device))
+        raise ValueError(f"budget={budget}: one NEAT generation needs {rec.cost(pop_size)} {rec.unit}")
+    device = torch.device(task.settings.device)
+    score = _Scorer(rec, u, Draws(body, seed), device)
     species = _evolve(neat, config, score, seed)
     genome = score.best
+    held_out = None
+    if task.held_out:
+        sim = simulate(u.to_candidates([genome], config, device=device), u.model, body)
+        held_out = per_episode(sim.fitness, sim.extras)
     return rec.result(
         method=method,
         task=task.name,
@@ -174,4 +182,5 @@ def run_neat(
         connections=sum(1 for cg in genome.connections.values() if cg.enabled),
         wall_s=time.perf_counter() - t0,
         extra={"pop_size": pop_size, "species": species, "units": u.name},
+        held_out=held_out,
     )

@@ -10,6 +10,11 @@ Without a known maximum (a physics body, ``max_fitness`` None) the 95% columns
 and the share of the maximum are not applicable: ``n/a`` in both the CSV and
 the markdown, never a number; the markdown then ranks the methods by their
 median final best fitness (metres forward for a physics body), best first.
+
+On rough ground (runs with a ``held_out`` score) the CSV has one more column,
+``held_out`` (the final controller's mean distance on the held-out terrains),
+and the markdown's final fitness is that held-out distance, ranked by its
+median, beside the best seen on the drawn training terrains.
 """
 
 from __future__ import annotations
@@ -39,6 +44,8 @@ RUN_COLUMNS = (
     "wall_s",
     "extra",
 )
+HELD_OUT_COLUMN = "held_out"
+"""The CSV column of the held-out score, after ``best_fitness``; only in a comparison whose runs have one."""
 NOT_REACHED = "n.r."
 NOT_APPLICABLE = "n/a"
 """A cell that has no meaning for the task: the maximum and the 95% criterion of a body with no known maximum."""
@@ -48,7 +55,18 @@ def _opt(v: float | None, fmt: str = "{:.4f}") -> str:
     return NOT_APPLICABLE if v is None else fmt.format(v)
 
 
-def _row(r: BaselineResult) -> list[str]:
+def _held_out(results: Sequence[BaselineResult]) -> bool:
+    return any(r.held_out is not None for r in results)
+
+
+def _columns(held_out: bool) -> tuple[str, ...]:
+    if not held_out:
+        return RUN_COLUMNS
+    k = RUN_COLUMNS.index("best_fitness") + 1
+    return (*RUN_COLUMNS[:k], HELD_OUT_COLUMN, *RUN_COLUMNS[k:])
+
+
+def _row(r: BaselineResult, held_out: bool = False) -> list[str]:
     reached = r.evals_to_reached
     return [
         r.task,
@@ -58,6 +76,7 @@ def _row(r: BaselineResult) -> list[str]:
         str(r.evaluations),
         str(r.generations),
         f"{r.best_fitness:.4f}",
+        *([_opt(r.held_out)] if held_out else []),
         _opt(r.max_fitness),
         _opt(r.share_of_max),
         NOT_APPLICABLE if not r.has_max else "" if reached is None else str(reached),
@@ -72,8 +91,9 @@ def runs_csv(results: Sequence[BaselineResult]) -> str:
     """One row per run (method x seed)."""
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
-    writer.writerow(RUN_COLUMNS)
-    writer.writerows(_row(r) for r in results)
+    held_out = _held_out(results)
+    writer.writerow(_columns(held_out))
+    writer.writerows(_row(r, held_out) for r in results)
     return buf.getvalue()
 
 
@@ -116,11 +136,16 @@ def read_results(runs_text: str, curves_text: str) -> list[BaselineResult]:
                     connections=None if row["connections"] == "" else int(row["connections"]),
                     wall_s=float(row["wall_s"]),
                     extra=json.loads(row["extra"]),
+                    held_out=_read_opt(row.get(HELD_OUT_COLUMN)),
                 )
             )
         except (KeyError, TypeError, ValueError) as err:
             raise ValueError(f"compare.csv line {n}: expected the columns {', '.join(RUN_COLUMNS)} ({err})") from None
     return results
+
+
+def _read_opt(cell: str | None) -> float | None:
+    return None if cell in (None, "", NOT_APPLICABLE) else float(cell)
 
 
 def _num(v: float, fmt: str) -> str:
@@ -156,11 +181,13 @@ def summary_rows(
 
     Without a known maximum the reached share, evaluations to 95% and % of max are ``n/a``, the final best
     has three decimals (millimetres of a physics body's metres), and the rows are ranked by the median final
-    best, best first; with a maximum they keep the methods' order.
+    best, best first; with a maximum they keep the methods' order.  With held-out scores the final best is
+    the held-out distance (``final_fitness``), and the best on the drawn terrains follows it in its own column.
     """
     groups = list(by_method(results).items())
     if not _has_max(results):
-        groups.sort(key=lambda item: -statistics.median(r.best_fitness for r in item[1]))
+        groups.sort(key=lambda item: -statistics.median(r.final_fitness for r in item[1]))
+    held_out = _held_out(results)
     rows = []
     for method, runs in groups:
         if _has_max(runs):
@@ -170,9 +197,10 @@ def summary_rows(
             of_max = span([100 * (r.share_of_max or 0.0) for r in runs], "{:.1f}")
         else:
             reached = to_95 = of_max = NOT_APPLICABLE
-            best = span([r.best_fitness for r in runs], "{:.3f}")
+            best = span([r.final_fitness for r in runs], "{:.3f}")
             if ceiling:
-                of_max = span([100 * r.best_fitness / ceiling for r in runs], "{:.0f}")
+                of_max = span([100 * r.final_fitness / ceiling for r in runs], "{:.0f}")
+        drawn = [span([r.best_fitness for r in runs], "{:.3f}")] if held_out else []
         rows.append(
             [
                 method,
@@ -181,6 +209,7 @@ def summary_rows(
                 reached,
                 to_95,
                 best,
+                *drawn,
                 of_max,
                 span([r.evaluations for r in runs]),
                 span([r.wall_s for r in runs], "{:.1f}"),
@@ -200,6 +229,31 @@ SUMMARY_HEADER = (
     "evaluations used",
     "wall s",
 )
+
+
+def _header(measure: str, ceiling: bool, held_out: bool) -> list[str]:
+    """The table's header: the fitness' unit, the ceiling's share, and on rough ground the held-out columns."""
+    final = f"final: held-out{measure}" if held_out else f"final best{measure}"
+    header = [final if h == "final best" else h for h in SUMMARY_HEADER]
+    if held_out:
+        k = header.index(final) + 1
+        header[k:k] = [f"best on drawn terrains{measure}"]
+        header = ["episodes used" if h == "evaluations used" else h for h in header]
+    if ceiling:
+        header = ["% of ceiling" if h == "% of max" else h for h in header]
+    return header
+
+
+def _held_out_note(results: Sequence[BaselineResult], measure: str) -> str:
+    """What a held-out comparison's final fitness and budget are (5.5)."""
+    terrains = sorted({len(r.extra.get("held_out", [])) for r in results if r.held_out is not None})
+    return (
+        f" The final fitness is each method's final controller scored on the {'/'.join(map(str, terrains))} "
+        "held-out terrains (seeds 2^31 + i, which no training draw can give), the mean over them; "
+        f"`best on drawn terrains{measure}` is the best mean over a generation's drawn training terrains seen in "
+        "training (the best of many noisy draws; growth's on its last stage only); `% of ceiling` is of the "
+        "held-out distance. The budget counts episodes simulated: a candidate scored on k terrains costs k."
+    )
 
 
 def _timing(total_s: float | None, runs: int, reused: int) -> str:
@@ -228,6 +282,7 @@ def markdown(
     """The comparison as a markdown page: the setting, then one row per method (median (range) over seeds).
 
     ``unit``: the fitness' unit where it has one ("m" for a physics body), shown with the final best.
+    Runs with a held-out score (rough ground) are ranked and reported by it (``summary_rows``).
     ``reused``: how many of the runs were taken from earlier comparisons (``extend=``); ``total_s`` is
     then only the new runs' time, and the page says so.  ``ceiling``: a physics body's kinematic ceiling
     (m), given as its own column, "% of ceiling".
@@ -250,13 +305,14 @@ def markdown(
             f"The body has no known maximum, so {na} "
             f"`{NOT_APPLICABLE}`; the methods are ranked by their median final best fitness{measure}, best first."
         )
-    header = [f"final best{measure}" if h == "final best" else h for h in SUMMARY_HEADER]
-    if ceiling and not has_max:
-        header = ["% of ceiling" if h == "% of max" else h for h in header]
+    held_out = _held_out(results)
+    if held_out:
+        criterion += _held_out_note(results, measure)
+    header = _header(measure, bool(ceiling and not has_max), held_out)
     lines = [
         f"# Baselines on `{task}`",
         "",
-        f"{description}. {top}; budget {first.budget} evaluations per run; "
+        f"{description}. {top}; budget {first.budget} {'episodes' if held_out else 'evaluations'} per run; "
         f"seeds {', '.join(map(str, seeds))}; device {device}; "
         + (f"{jobs} runs at a time (one torch thread each)" if jobs > 1 else "one run at a time")
         + (f" on {cores} CPU cores" if cores else "")

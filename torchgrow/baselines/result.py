@@ -5,7 +5,10 @@ The thesis compares methods by the generations they need to master a gait
 Generations of different algorithms hold different numbers of candidates, so
 the comparison counts *evaluations* (simulated candidates) instead: every
 method gets the same budget, evaluates whole batches, never exceeds it, and
-stops early at the body's maximum fitness.
+stops early at the body's maximum fitness.  On rough ground, where a candidate
+is scored on several drawn terrains, the budget counts *episodes* instead
+(candidates times the terrains each is scored on: ``Recorder(episodes=...)``),
+and the final controller is scored on the held-out terrains (``held_out``).
 
 ``Recorder`` keeps the curve of (evaluations so far, best fitness so far) after
 every batch; ``BaselineResult`` is the finished run.
@@ -13,6 +16,8 @@ every batch; ``BaselineResult`` is the finished run.
 
 from __future__ import annotations
 
+import statistics
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -32,7 +37,11 @@ class BaselineResult:
     ``evaluations`` is the total used (<= ``budget``); ``generations`` the
     batches evaluated; ``neurons`` and ``connections`` describe the best
     network (``connections`` None where a method cannot say); ``extra`` holds
-    method-specific counts (restarts, species, ...).
+    method-specific counts (restarts, species, ...).  On rough ground
+    ``best_fitness`` and ``curve`` are means over the drawn training terrains,
+    ``evaluations`` and ``budget`` count episodes, and ``held_out`` is the final
+    controller's mean fitness on the held-out terrains (each in
+    ``extra["held_out"]``); None where the training score is the final one.
     """
 
     method: str
@@ -48,6 +57,12 @@ class BaselineResult:
     connections: int | None
     wall_s: float
     extra: dict[str, Any] = field(default_factory=dict)
+    held_out: float | None = None
+
+    @property
+    def final_fitness(self) -> float:
+        """The final controller's score: on the held-out terrains where there are some, else the best fitness."""
+        return self.best_fitness if self.held_out is None else self.held_out
 
     @property
     def has_max(self) -> bool:
@@ -77,22 +92,41 @@ class Recorder:
     """Counts evaluations against the budget and keeps the best-so-far curve.
 
     ``max_fitness`` None (no known maximum): the run is never ``solved`` early, only the budget stops it.
+    ``episodes``: what one candidate costs, in episodes (a candidate on 4 drawn terrains costs 4; settable
+    between batches, as growth moves from flat to rough ground); None: the budget counts candidates.
     """
 
-    def __init__(self, *, budget: int, max_fitness: float | None) -> None:
+    def __init__(self, *, budget: int, max_fitness: float | None, episodes: int | None = None) -> None:
         if isinstance(budget, bool) or not isinstance(budget, int) or budget < 1:
             raise ValueError(f"budget={budget!r}: expected a whole number of evaluations >= 1")
         self.budget = budget
         self.max_fitness = None if max_fitness is None else float(max_fitness)
+        self.counts_episodes = episodes is not None
+        self.episodes = episodes or 1
         self.evaluations = 0
+        self.candidates = 0
         self.generations = 0
         self.best = -float("inf")
         self.curve: list[tuple[int, float]] = []
 
     @property
+    def unit(self) -> str:
+        """What the budget counts: "episodes" or "evaluations"."""
+        return "episodes" if self.counts_episodes else "evaluations"
+
+    @property
     def remaining(self) -> int:
-        """Evaluations still allowed."""
+        """Budget still allowed (evaluations, or episodes)."""
         return self.budget - self.evaluations
+
+    @property
+    def candidates_left(self) -> int:
+        """Candidates that still fit in the budget at the present cost a candidate."""
+        return self.remaining // self.episodes
+
+    def cost(self, batch: int) -> int:
+        """A batch of ``batch`` candidates in the budget's unit."""
+        return batch * self.episodes
 
     @property
     def solved(self) -> bool:
@@ -101,14 +135,21 @@ class Recorder:
 
     def room_for(self, batch: int) -> bool:
         """Whether a batch of ``batch`` candidates may still be evaluated (budget left, maximum not reached)."""
-        return not self.solved and batch <= self.remaining
+        return not self.solved and self.cost(batch) <= self.remaining
+
+    def spend(self, batch: int) -> None:
+        """Count a batch of ``batch`` candidates scored where the task's fitness is not measured (growth's earlier
+        curriculum stages, on other ground): it costs budget and a generation, and puts no point on the curve."""
+        cost = self.cost(batch)
+        if cost > self.remaining:
+            raise BudgetSpent(f"a batch of {cost} {self.unit} exceeds the {self.remaining} left of {self.budget}")
+        self.evaluations += cost
+        self.candidates += batch
+        self.generations += 1
 
     def record(self, batch: int, batch_best: float) -> None:
-        """Count a batch of ``batch`` evaluations whose best fitness was ``batch_best``."""
-        if batch > self.remaining:
-            raise BudgetSpent(f"a batch of {batch} evaluations exceeds the {self.remaining} left of {self.budget}")
-        self.evaluations += batch
-        self.generations += 1
+        """Count a batch of ``batch`` candidates whose best fitness was ``batch_best``."""
+        self.spend(batch)
         self.best = max(self.best, float(batch_best))
         self.curve.append((self.evaluations, self.best))
 
@@ -122,8 +163,14 @@ class Recorder:
         connections: int | None,
         wall_s: float,
         extra: dict[str, Any] | None = None,
+        held_out: Sequence[float] | None = None,
     ) -> BaselineResult:
-        """The finished run."""
+        """The finished run; ``held_out``: the final controller's fitness on each held-out terrain."""
+        more = dict(extra or {})
+        if self.counts_episodes:
+            more["candidates"] = self.candidates
+        if held_out is not None:
+            more["held_out"] = [round(float(d), 4) for d in held_out]
         return BaselineResult(
             method=method,
             task=task,
@@ -137,5 +184,6 @@ class Recorder:
             neurons=neurons,
             connections=connections,
             wall_s=wall_s,
-            extra=dict(extra or {}),
+            extra=more,
+            held_out=None if held_out is None else statistics.fmean(held_out),
         )

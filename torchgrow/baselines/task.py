@@ -24,17 +24,35 @@ Two numbers derived from the growth plan tie the methods together:
 fitness in metres forward, no known maximum (``max_fitness`` None), so its
 comparison ranks the methods by their final best fitness.
 
-Only single-stage tasks are supported: a fixed network cannot be deconstrained
-(5.5), so a curriculum has no fixed-topology counterpart yet.
+**Curricula** (``mujoco_trot_rough``: the flat trot, then a rough stage grown
+on top of the frozen flat network, 5.5).  Growth runs the whole curriculum
+(``curriculum``), as ``scripts/grow.py +experiment=NAME`` does.  A fixed
+network cannot be deconstrained, so the peers are trained directly on the last
+stage alone (``settings``: its body, sensors, ES and neuron ranges), and
+``grown_size`` and ``plan_budget`` count the listed modules of every stage.
+
+**Rough ground** (``held_out``; ``torchgrow.baselines.ground``).  When the
+peers' body draws its training terrains (``Body.vary``), every method's
+generations are scored on fresh draws from a generator seeded with the run's
+seed, and its final controller on the body itself: the held-out terrains, which
+no draw can give.  The budget then counts **episodes simulated**, candidate
+evaluations times the terrains each is scored on (``Ground.episodes``): growth's
+flat-stage evaluations cost 1 each, its rough-stage ones (the elite rescored on
+every draw included) 4, like a peer's 4-terrain evaluations.  ``plan_budget``
+is every listed module of every stage evolved for all its generations in that
+unit: 4 x (160 + 40 x 140) x 1 + 2 x (160 + 30 x 160) x 4 = 62,720 episodes
+for ``mujoco_trot_rough``.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
+from torchgrow.baselines.ground import Ground, ground_of
 from torchgrow.bodies import Body
 from torchgrow.config import ConfigError, Settings, validate
 from torchgrow.config_tree import config_dir
+from torchgrow.settings import Stage
 
 CONF_DIR = config_dir()
 """The project's Hydra config tree (``torchgrow.config_tree``)."""
@@ -51,21 +69,59 @@ TASKS: dict[str, str] = {
     "(physics, beyond the thesis)",
     "mujoco_trot_fast": "MuJoCo quadruped as mujoco_trot, the hip counter moving 4 positions a step on a 1 N m servo "
     "(body.slew 4, body.hip_force 1): headroom under the kinematic ceiling (physics, beyond the thesis)",
+    "mujoco_trot_rough": "MuJoCo quadruped: growth trots on flat ground, then grows on seeded rough ground "
+    "(2 cm steps, slopes to 5 degrees) hearing hips, feet and tilt; the peers trained on the rough body; every "
+    "final controller scored on 20 held-out terrains (5.5, physics, beyond the thesis)",
 }
 """Task name (an experiment config) -> what it is."""
 
 
 @dataclass(frozen=True)
 class Task:
-    """An experiment config validated into settings, and the numbers the comparison derives from it."""
+    """An experiment config validated into settings, and the numbers the comparison derives from it.
+
+    ``settings``: what the peers run (a curriculum's last stage alone); ``curriculum``: a multi-stage task's
+    whole curriculum, which growth runs (None: growth runs ``settings``).  ``grounds``: each of growth's stages'
+    training ground (episodes a candidate, drawn or fixed), read once when the task is made.
+    """
 
     name: str
     settings: Settings
+    curriculum: Settings | None = None
+    grounds: tuple[Ground, ...] = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "grounds", tuple(ground_of(st.body) for st in self.stages))
+
+    @property
+    def stages(self) -> tuple[Stage, ...]:
+        """Growth's stages: the curriculum's, or the one stage of ``settings``."""
+        return (self.curriculum or self.settings).stages
 
     @property
     def body(self) -> Body:
-        """The body every method is scored on."""
+        """The body every method is scored on (a curriculum's last)."""
         return self.settings.body
+
+    @property
+    def held_out(self) -> bool:
+        """Whether the body draws its training terrains: then every final controller is scored on the body itself,
+        its held-out terrains, and the budget counts episodes (5.5)."""
+        return self.grounds[-1].drawn
+
+    @property
+    def budget_unit(self) -> str:
+        """What the budget counts: "episodes" on a held-out task, else "evaluations" (simulated candidates)."""
+        return "episodes" if self.held_out else "evaluations"
+
+    def episodes(self, stage: int = -1) -> int | None:
+        """What one candidate on growth's ``stage`` (the peers': the last) costs against a held-out task's budget,
+        its training episodes; None where the budget counts candidates."""
+        return self.grounds[stage].episodes if self.held_out else None
+
+    def cost(self, candidates: int, stage: int = -1) -> int:
+        """``candidates`` evaluated on ``stage``'s body, in the budget's unit."""
+        return candidates * (self.episodes(stage) or 1)
 
     @property
     def max_fitness(self) -> float | None:
@@ -85,29 +141,40 @@ class Task:
 
     @property
     def grown_size(self) -> int:
-        """Neurons of the modules the growth plan lists: the thesis' final network (6.2, 6.3)."""
-        plan = self.settings.growth
-        return sum(plan.size_of(k) for k in range(self.listed_modules))
+        """Neurons of the modules the growth plan lists, every stage's: the thesis' final network (6.2, 6.3)."""
+        return sum(st.growth.size_of(k) for st in self.stages for k in range(_listed(st)))
 
     @property
     def plan_budget(self) -> int:
-        """Evaluations of the listed modules: per module mu + lambda, then lambda a generation (5.6)."""
-        es, plan = self.settings.es, self.settings.growth
-        return self.listed_modules * (es.mu + es.lam + plan.generations * es.lam)
+        """The listed modules' evaluations (5.6): per module mu + lambda, then a generation's candidates (lambda,
+        and mu more where the elite is rescored on drawn terrains); on a held-out task in episodes."""
+        total = 0
+        for k, (st, ground) in enumerate(zip(self.stages, self.grounds, strict=True)):
+            generation = st.es.lam + (st.es.mu if ground.drawn else 0)
+            total += self.cost(_listed(st) * (st.es.mu + st.es.lam + st.growth.generations * generation), k)
+        return total
 
     @property
     def listed_modules(self) -> int:
-        """Modules the growth plan lists (all it allows when it lists none)."""
-        plan = self.settings.growth
-        return min(plan.n_modules, len(plan.module_sizes) or plan.n_modules)
+        """Modules the growth plan lists, every stage's (all a stage allows when it lists none)."""
+        return sum(_listed(st) for st in self.stages)
 
     def with_seed(self, seed: int) -> Settings:
-        """The task's settings with ``seed`` (every random draw of a run derives from it)."""
-        return replace(self.settings, seed=seed)
+        """The settings growth runs, with ``seed`` (every random draw of a run derives from it)."""
+        return replace(self.curriculum or self.settings, seed=seed)
+
+
+def _listed(stage: Stage) -> int:
+    plan = stage.growth
+    return min(plan.n_modules, len(plan.module_sizes) or plan.n_modules)
 
 
 def load_task(name: str, *, overrides: list[str] | None = None) -> Task:
-    """Compose and validate the experiment config of task ``name`` (``+experiment=name`` plus ``overrides``)."""
+    """Compose and validate the experiment config of task ``name`` (``+experiment=name`` plus ``overrides``).
+
+    A curriculum's peers get its last stage alone; one whose last body is built on earlier stages' networks
+    (8.3) has none and is refused.
+    """
     if name not in TASKS:
         raise ConfigError(f"task={name!r}: unknown task; expected one of: {', '.join(TASKS)}")
     from hydra import compose, initialize_config_dir
@@ -118,6 +185,10 @@ def load_task(name: str, *, overrides: list[str] | None = None) -> Task:
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base=None):
         cfg = compose(config_name="config", overrides=[f"+experiment={name}", "quiet=true", *(overrides or [])])
     settings = validate(cfg)
-    if len(settings.stages) > 1:
-        raise ConfigError(f"task={name!r} is a curriculum of {len(settings.stages)} stages; baselines need one body")
-    return Task(name, settings)
+    if len(settings.stages) == 1:
+        return Task(name, settings)
+    last = settings.stages[-1]
+    if last.body.parts:
+        why = "is built on earlier stages' networks (8.3); no peer runs on it alone"
+        raise ConfigError(f"task={name!r}: its last stage {last.name!r} {why}")
+    return Task(name, settings.for_stage(len(settings.stages) - 1), curriculum=settings)

@@ -16,14 +16,20 @@ same seeds, and writes into the output directory:
 
 Settings are ``key=value`` words:
 
-* ``task=NAME`` (required): ``biped_walk``, ``quadruped_trot``, ``vision_3x3`` or ``mujoco_trot``;
+* ``task=NAME`` (required): ``biped_walk``, ``quadruped_trot``, ``vision_3x3``, ``mujoco_trot``, ... (``TASKS``);
+  ``mujoco_trot_rough`` is a curriculum: growth grows the flat trot and then
+  the rough stage on top of it, the peers train on the rough body alone, every
+  generation on terrains drawn from the run's seed, and every final controller
+  is scored on the 20 held-out terrains; its budget counts episodes
+  (``torchgrow.baselines.ground``);
 * ``methods=a,b`` (default: grow, fixed_es, fixed_es_2n, cmaes, neat; ``all``
   adds the supplementary ``neat_sadm`` and ``cpg``, leaving out a method the
   task does not support: ``cpg`` needs legs); ``seeds=0,1,2`` or ``seeds=0-4``
   (default 0-4);
 * ``budget=N`` evaluations per run (default: what the modules the task's plan
   lists may use, ``Task.plan_budget``: 92100 for the biped walk, 184200 for
-  the trot, 242800 for the vision task, 23040 for the MuJoCo trot);
+  the trot, 242800 for the vision task, 23040 for the MuJoCo trot, 62720
+  episodes for the rough trot);
 * ``out=DIR`` (default ``runs/compare/<task>``); ``device=cpu|cuda``;
 * ``jobs=N`` (default 1): run N method x seed runs at a time through joblib
   (``torchgrow.cli.schedule``), each in a worker process with one torch thread;
@@ -178,6 +184,8 @@ def plan(words: list[str], *, quick: bool = False) -> Plan:
             raise CompareError(f"method {m!r} cannot run task={name!r}: {unsupported}")
     for m in methods:
         first = METHODS[m].first_batch(task)
+        if budget < first and task.held_out:
+            raise CompareError(f"budget={budget}: method {m!r} simulates {first} episodes in its first generation")
         if budget < first:
             raise CompareError(f"budget={budget}: method {m!r} evaluates {first} candidates in its first generation")
     jobs_text = values.get("jobs", "1")
@@ -222,6 +230,13 @@ def _earlier(
 
 def _line(r: BaselineResult) -> str:
     reached = r.evals_to_reached
+    if r.held_out is not None:
+        terrains, candidates = len(r.extra.get("held_out", [])), r.extra.get("candidates")
+        return (
+            f"{r.task} {r.method} seed {r.seed}: held out {r.held_out:.4f} on {terrains} terrains, best "
+            f"{r.best_fitness:g} on drawn terrains, after {r.evaluations} episodes ({candidates} candidates), "
+            f"{r.neurons} neurons, {r.wall_s:.1f} s"
+        )
     if r.max_fitness is None:
         best, at_95 = f"best {r.best_fitness:g} (no known maximum)", "95% n/a"
     else:
@@ -289,6 +304,11 @@ def write(p: Plan, results: list[BaselineResult], *, command: str, total_s: floa
         ),
     )
     title = f"{p.task.name}: best fitness against evaluations, median and range over seeds {p.seeds}"
+    if p.task.held_out:
+        title = (
+            f"{p.task.name}: best on drawn training terrains against episodes, median and range over seeds {p.seeds}"
+            "\n(training curves; the final, held-out distances are in compare.md)"
+        )
     save_figure(comparison_figure(results, title=title, unit=p.task.fitness_unit, ceiling=p.task.ceiling), paths[3])
     return paths
 
@@ -318,8 +338,8 @@ def run(argv: list[str] | None = None, *, stream: TextIO | None = None) -> int:
     top = p.task.max_fitness
     print(
         f"compare on {p.task.name}: methods {', '.join(p.methods)}; seeds {p.seeds}; budget {p.budget} "
-        f"evaluations; max fitness {'n/a' if top is None else f'{top:g}'}; {p.jobs} job{'s' if p.jobs > 1 else ''}; "
-        f"out {p.out}",
+        f"{p.task.budget_unit}; max fitness {'n/a' if top is None else f'{top:g}'}; "
+        f"{p.jobs} job{'s' if p.jobs > 1 else ''}; out {p.out}",
         file=out,
         flush=True,
     )
