@@ -23,3 +23,21 @@ def test_grow_stops_before_a_batch_would_exceed_the_budget(small_biped):
     assert r.extra["cut_by_budget"] and body.evaluated == r.evaluations <= 260
     assert 260 - 40 < r.evaluations
     assert r.neurons >= 2
+
+
+def test_growth_on_rough_ground_spends_flat_episodes_then_rough_ones(small_rough, rough_runs):
+    """Flat stage: 12 + 2 x 8 candidates of 1 episode; rough: (12 + 2 x 12) of 2, the elite rescored: the plan's 100."""
+    r = rough_runs["grow"]
+    state = grow_network(small_rough.with_seed(0))
+    episodes = sum(m.evaluations * (1 if m.stage == 0 else 2) for m in state.modules)
+    assert r.evaluations == episodes == small_rough.plan_budget == 28 + 2 * 36 and r.extra["candidates"] == 28 + 36
+    assert [e for e, _ in r.curve] == [28 + 24, 28 + 48, 28 + 72]  # the curve is the rough stage's only
+
+
+def test_growth_cut_by_the_budget_keeps_its_cut_module_in_the_network_it_scores(small_rough):
+    rough = run_grow(small_rough, seed=0, budget=80)  # the rough module's second generation does not fit
+    assert rough.extra["cut_by_budget"] and rough.evaluations == 28 + 48 and rough.extra["stage"] == "rough"
+    assert rough.neurons == 6 and len(rough.controller.score(small_rough.body)) == 2
+    flat = run_grow(small_rough, seed=0, budget=20)  # cut in the flat stage: no point on rough ground
+    assert flat.extra["cut_by_budget"] and flat.evaluations == 20 and flat.extra["stage"] == "flat"
+    assert flat.curve == [] and flat.neurons == 4 and flat.held_out is not None  # its flat module on the held-out set

@@ -11,7 +11,7 @@ import pytest
 
 from torchgrow.baselines import BudgetSpent, Recorder
 from torchgrow.baselines.figure import best_on_grid, comparison_figure
-from torchgrow.baselines.report import RUN_COLUMNS, markdown, runs_csv, span, summary_rows
+from torchgrow.baselines.report import RUN_COLUMNS, curves_csv, markdown, read_results, runs_csv, span, summary_rows
 from torchgrow.cli.compare import _line
 
 
@@ -98,3 +98,32 @@ def test_with_a_maximum_the_markdown_keeps_its_numbers_and_method_order():
     assert "Maximum fitness 100;" in md and "| final best |" in md
     assert [line.split(" | ")[0][2:] for line in md.splitlines() if line.startswith("| ")][1:] == ["b", "a"]
     assert "best 96 / 100" in _line(runs[1]) and "95% at 10" in _line(runs[1])
+
+
+def _rough(method: str, seed: int, bests: list[float], held_out: list[float]):
+    rec = Recorder(budget=40 * len(bests), max_fitness=None, episodes=4)
+    for b in bests:
+        rec.record(10, b)
+    return rec.result(
+        method=method, task="rough", seed=seed, neurons=2, connections=None, wall_s=1.0, held_out=held_out
+    )
+
+
+def test_held_out_scores_are_the_final_fitness_of_the_tables_beside_the_drawn_best():
+    runs = [_rough("lucky", 0, [0.9], [0.2, 0.4]), _rough("steady", 0, [0.5], [0.5, 0.7])]
+    text = runs_csv(runs)
+    rows = list(csv.DictReader(io.StringIO(text)))
+    assert list(rows[0])[6:8] == ["best_fitness", "held_out"] and rows[1]["held_out"] == "0.6000"
+    assert [r.held_out for r in read_results(text, curves_csv(runs))] == [pytest.approx(0.3), pytest.approx(0.6)]
+    assert "held_out" not in runs_csv([_metres("flat", 0, [0.5])])  # a task without held-out terrains: as before
+    steady, lucky = summary_rows(runs, {}, ceiling=1.0)  # ranked by the held-out median, not the drawn best
+    assert (steady[0], steady[5:8], lucky[5:8]) == ("steady", ["0.600", "0.500", "60"], ["0.300", "0.900", "30"])
+    md = markdown(runs, task="rough", description="d", descriptions={}, command="c", device="cpu", unit="m", ceiling=1)
+    assert "| final: held-out (m) | best on drawn terrains (m) | % of ceiling | episodes used |" in md
+    assert "budget 40 episodes per run" in md and "scored on the 2 held-out terrains" in md
+    assert "held out 0.6000 on 2 terrains, best 0.5 on drawn terrains, after 40 episodes (10 candidates)" in _line(
+        runs[1]
+    )
+    fig = comparison_figure(runs, unit="m")
+    assert "drawn training terrains" in fig.axes[0].get_ylabel() and "episodes" in fig.axes[0].get_xlabel()
+    plt.close(fig)

@@ -7,6 +7,7 @@ import math
 import pytest
 
 from torchgrow.baselines import DEFAULT_METHODS, METHODS, TASKS, load_task
+from torchgrow.config import ConfigError
 
 
 def test_the_trot_keeps_the_thesis_network_and_budget_although_it_may_grow_more_modules():
@@ -67,3 +68,26 @@ def test_methods_run_a_physics_body_with_sensors(method):
     assert task.body.n_sensors == 6
     r = METHODS[method](task, seed=0, budget=200)
     assert 0 < r.evaluations <= 200 and math.isfinite(r.best_fitness)
+
+
+def test_the_rough_trot_is_growths_curriculum_and_the_peers_rough_body():
+    """Growth grows flat then rough; the peers get the rough stage alone; the budget counts episodes (5.5)."""
+    pytest.importorskip("mujoco")
+    task = load_task("mujoco_trot_rough")
+    assert [st.name for st in task.stages] == ["flat", "rough"] and len(task.with_seed(3).stages) == 2
+    assert [st.name for st in task.settings.stages] == ["rough"] and task.body is task.stages[1].body
+    body = task.body
+    assert (body.n_sensors, body.n_actuators, body.episodes) == (10, 4, 20)  # hips, feet, tilt; 20 held out
+    assert [(g.episodes, g.drawn) for g in task.grounds] == [(1, False), (4, True)]
+    assert task.held_out and task.budget_unit == "episodes" and task.max_fitness is None
+    assert task.grown_size == 4 + 2 + 2 + 2 + 2 + 2  # the flat plan 4:2:2:2, then the rough 2:2
+    assert task.plan_budget == 4 * (160 + 40 * 140) * 1 + 2 * (160 + 30 * 160) * 4 == 62_720
+    assert task.cost(160) == 640 and task.cost(160, stage=0) == 160
+    flat = load_task("mujoco_trot")
+    assert not flat.held_out and flat.episodes() is None and flat.cost(160) == 160 and flat.curriculum is None
+
+
+def test_a_curriculum_whose_last_body_is_built_on_earlier_networks_has_no_peers(monkeypatch):
+    monkeypatch.setitem(TASKS, "integration", "system integration (8.3)")
+    with pytest.raises(ConfigError, match="its last stage 'interface' is built on earlier stages' networks"):
+        load_task("integration")

@@ -45,11 +45,12 @@ from typing import Any
 import numpy as np
 import torch
 
+from torchgrow.baselines.controller import Network
 from torchgrow.baselines.fixed import fixed_spec
-from torchgrow.baselines.ground import Draws, per_episode
+from torchgrow.baselines.ground import Draws
 from torchgrow.baselines.result import BaselineResult, Recorder
 from torchgrow.baselines.task import Task
-from torchgrow.engine import evaluate, simulate
+from torchgrow.engine import evaluate
 from torchgrow.genome import GenomeSpec, Population
 
 POPSIZE = 100
@@ -153,10 +154,7 @@ def run_cmaes(
             cma_run(cma, x0, sigma0, opts, rec=rec, popsize=popsize, score=score, stops=stops)
     finally:
         np.random.set_state(saved)
-    held_out = None
-    if task.held_out:
-        sim = simulate(spec.decode(Population(best[1], status[:1])), spec.model, task.body)
-        held_out = per_episode(sim.fitness, sim.extras)
+    final = Network(spec.decode(Population(best[1], status[:1])), spec.model) if task.held_out else None
     return rec.result(
         method=method,
         task=task.name,
@@ -165,5 +163,6 @@ def run_cmaes(
         connections=spec.n_status,
         wall_s=time.perf_counter() - t0,
         extra={"popsize": popsize, "restarts": restarts, "genes": spec.n_real, "stops": stops},
-        held_out=held_out,
+        held_out=None if final is None else final.score(task.body),
+        controller=final,
     )

@@ -85,7 +85,8 @@ import numpy as np
 import torch
 
 from torchgrow.baselines.cmaes import cma_options, cma_run
-from torchgrow.baselines.ground import Draws, per_episode
+from torchgrow.baselines.controller import OpenLoop
+from torchgrow.baselines.ground import Draws
 from torchgrow.baselines.result import BaselineResult, Recorder
 from torchgrow.baselines.task import Task
 from torchgrow.bodies.base import Body
@@ -328,10 +329,7 @@ def run_cpg(
     finally:
         np.random.set_state(saved)
     best = score.best[1]
-    held_out = None
-    if task.held_out and best is not None:
-        roll = body.rollout(cpg_fire(best[None].to(device), lay))
-        held_out = per_episode(roll.fitness, roll.extras)
+    final = OpenLoop(cpg_fire(best[None].to(device), lay)) if task.held_out and best is not None else None
     return rec.result(
         method=method,
         task=task.name,
@@ -349,5 +347,6 @@ def run_cpg(
             "stops": stops,
             "best": None if best is None else _named(best, lay),
         },
-        held_out=held_out,
+        held_out=None if final is None else final.score(body),
+        controller=final,
     )

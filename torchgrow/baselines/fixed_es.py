@@ -25,11 +25,10 @@ from dataclasses import replace
 
 import torch
 
+from torchgrow.baselines.controller import Network
 from torchgrow.baselines.fixed import fixed_spec
-from torchgrow.baselines.ground import per_episode
 from torchgrow.baselines.result import BaselineResult, Recorder
 from torchgrow.baselines.task import Task
-from torchgrow.engine import simulate
 from torchgrow.es import MuPlusLambda
 from torchgrow.growth import ModuleProgress
 from torchgrow.growth.module import first_population, next_generation
@@ -58,10 +57,7 @@ def run_fixed_es(
         next_generation(cur, spec, stage, task.body, generator)
         rec.record(cur.evaluations - before, cur.es.best_fitness)
     elite = cur.es.parents.take(torch.tensor([0], device=cur.es.parents.real.device))
-    held_out = None
-    if task.held_out:
-        sim = simulate(spec.decode(elite), spec.model, task.body)
-        held_out = per_episode(sim.fitness, sim.extras)
+    final = Network(spec.decode(elite), spec.model) if task.held_out else None
     return rec.result(
         method=method,
         task=task.name,
@@ -70,5 +66,6 @@ def run_fixed_es(
         connections=int(elite.status[0].sum()),
         wall_s=time.perf_counter() - t0,
         extra={"mu": es.mu, "lam": es.lam},
-        held_out=held_out,
+        held_out=None if final is None else final.score(task.body),
+        controller=final,
     )

@@ -13,8 +13,8 @@ On such a body (``task=mujoco_trot_rough``) the comparison:
   run's seed);
 * counts the budget in **episodes**: a candidate scored on 4 terrains costs 4,
   one on flat ground 1 (``Ground.episodes``, ``Recorder``);
-* scores every method's final controller on the held-out terrains
-  (``per_episode`` of a simulation on the un-varied body).
+* scores every method's final controller on the held-out terrains: the
+  un-varied body (``torchgrow.baselines.controller``).
 
 Every other body draws nothing (``vary`` returns the body itself): one
 episode a candidate, and the final score is the training one.
@@ -23,7 +23,6 @@ episode a candidate, and the final score is the training one.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
 
 import torch
 
@@ -54,9 +53,3 @@ class Draws:
     def __call__(self) -> Body:
         """The body the next generation is scored on (the body itself where it draws nothing)."""
         return self.body.vary(self.generator)
-
-
-def per_episode(fitness: torch.Tensor, extras: dict[str, Any]) -> list[float]:
-    """Candidate 0's fitness on each episode it was scored on (each held-out terrain), from a simulation or rollout."""
-    per = extras.get("episode_fitness")
-    return [float(f) for f in (fitness[:1] if per is None else per[0])]

@@ -37,10 +37,10 @@ from typing import Any
 
 import torch
 
-from torchgrow.baselines.ground import per_episode
+from torchgrow.baselines.controller import Network
 from torchgrow.baselines.result import BaselineResult, BudgetSpent, Recorder
 from torchgrow.baselines.task import Task
-from torchgrow.engine import simulate_network
+from torchgrow.engine import network_candidates
 from torchgrow.es import ESState
 from torchgrow.growth import GrowthObserver, GrowthState, ModuleRecord, grow_network
 from torchgrow.growth.module import finish_module, module_spec
@@ -155,7 +155,7 @@ def _held_out(task: Task, watch: _Budget, *, seed: int, method: str, cut: bool, 
         heard = network.n_sensors
         raise ValueError(f"the grown network hears {heard} sensors, body {body.name!r} has {body.n_sensors}")
     network.n_sensors = body.n_sensors  # a run cut before the last stage: its modules hear what they were grown with
-    sim = simulate_network(network, body, device=watch.settings.device)
+    final = Network(network_candidates(network, device=watch.settings.device), network.model)
     assert watch.state is not None
     return watch.rec.result(
         method=method,
@@ -169,5 +169,6 @@ def _held_out(task: Task, watch: _Budget, *, seed: int, method: str, cut: bool, 
             "cut_by_budget": cut,
             "stage": task.stages[watch.state.stage].name,
         },
-        held_out=per_episode(sim.fitness, sim.extras),
+        held_out=final.score(body),
+        controller=final,
     )

@@ -47,7 +47,8 @@ from typing import Any
 
 import torch
 
-from torchgrow.baselines.ground import Draws, per_episode
+from torchgrow.baselines.controller import Network
+from torchgrow.baselines.ground import Draws
 from torchgrow.baselines.neat_units import Units, units
 from torchgrow.baselines.result import BaselineResult, BudgetSpent, Recorder
 from torchgrow.baselines.task import Task
@@ -170,10 +171,7 @@ def run_neat(
     score = _Scorer(rec, u, Draws(body, seed), device)
     species = _evolve(neat, config, score, seed)
     genome = score.best
-    held_out = None
-    if task.held_out:
-        sim = simulate(u.to_candidates([genome], config, device=device), u.model, body)
-        held_out = per_episode(sim.fitness, sim.extras)
+    final = Network(u.to_candidates([genome], config, device=device), u.model) if task.held_out else None
     return rec.result(
         method=method,
         task=task.name,
@@ -182,5 +180,6 @@ def run_neat(
         connections=sum(1 for cg in genome.connections.values() if cg.enabled),
         wall_s=time.perf_counter() - t0,
         extra={"pop_size": pop_size, "species": species, "units": u.name},
-        held_out=held_out,
+        held_out=None if final is None else final.score(body),
+        controller=final,
     )

@@ -301,9 +301,10 @@ def markdown(
         top = f"No known maximum fitness{measure}" + (f"; kinematic ceiling {ceiling:.3f} m" if ceiling else "")
         na = "`reached 95%` and `evaluations to 95%` are"
         na = na if ceiling else "`reached 95%`, `evaluations to 95%` and `% of max` are"
+        final = "held-out fitness" if _held_out(results) else "final best fitness"
         criterion = (
             f"The body has no known maximum, so {na} "
-            f"`{NOT_APPLICABLE}`; the methods are ranked by their median final best fitness{measure}, best first."
+            f"`{NOT_APPLICABLE}`; the methods are ranked by their median {final}{measure}, best first."
         )
     held_out = _held_out(results)
     if held_out:

@@ -19,7 +19,10 @@ from __future__ import annotations
 import statistics
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from torchgrow.baselines.controller import Controller
 
 REACHED_SHARE = 0.95
 """A run has mastered the task once its best fitness reaches this share of the maximum."""
@@ -42,6 +45,8 @@ class BaselineResult:
     ``evaluations`` and ``budget`` count episodes, and ``held_out`` is the final
     controller's mean fitness on the held-out terrains (each in
     ``extra["held_out"]``); None where the training score is the final one.
+    ``controller``: that final controller, to be scored again (not written to
+    the CSV; None where there is no held-out score).
     """
 
     method: str
@@ -58,6 +63,7 @@ class BaselineResult:
     wall_s: float
     extra: dict[str, Any] = field(default_factory=dict)
     held_out: float | None = None
+    controller: Controller | None = field(default=None, compare=False, repr=False)
 
     @property
     def final_fitness(self) -> float:
@@ -164,8 +170,9 @@ class Recorder:
         wall_s: float,
         extra: dict[str, Any] | None = None,
         held_out: Sequence[float] | None = None,
+        controller: Controller | None = None,
     ) -> BaselineResult:
-        """The finished run; ``held_out``: the final controller's fitness on each held-out terrain."""
+        """The finished run; ``held_out``: the final ``controller``'s fitness on each held-out terrain."""
         more = dict(extra or {})
         if self.counts_episodes:
             more["candidates"] = self.candidates
@@ -186,4 +193,5 @@ class Recorder:
             wall_s=wall_s,
             extra=more,
             held_out=None if held_out is None else statistics.fmean(held_out),
+            controller=controller,
         )

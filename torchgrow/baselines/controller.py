@@ -1,0 +1,67 @@
+"""A method's final controller, kept to be scored again on its body: its held-out terrains (thesis 5.5, 6.5).
+
+On rough ground every method's final controller is scored on the body itself,
+whose terrains are the held-out ones (``torchgrow.baselines.ground``).  The
+controller comes back with the result (``BaselineResult.controller``) so that
+its score can be checked by scoring it again:
+
+* ``Network``: a network of the engine (growth's grown network, a fixed
+  network's elite, CMA-ES' best genome, NEAT's best genome as its units), a
+  batch of one candidate, simulated closed loop (``engine.simulate``);
+* ``OpenLoop``: the CPG's commands, played by ``body.rollout``.
+
+``score(body)`` is the controller's fitness on each episode the body scores it
+on (each held-out terrain), in order.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import dataclass
+from typing import Any
+
+import torch
+
+from torchgrow.bodies.base import Body
+from torchgrow.engine import simulate
+from torchgrow.genome import Candidates
+from torchgrow.neurons import NeuronModel
+
+
+def per_episode(fitness: torch.Tensor, extras: dict[str, Any]) -> list[float]:
+    """Candidate 0's fitness on each episode it was scored on (each held-out terrain), from a simulation or rollout."""
+    per = extras.get("episode_fitness")
+    return [float(f) for f in (fitness[:1] if per is None else per[0])]
+
+
+class Controller(ABC):
+    """A final controller that can be scored again on a body."""
+
+    @abstractmethod
+    def score(self, body: Body) -> list[float]:
+        """Its fitness on each episode ``body`` scores it on (each of its terrains)."""
+
+
+@dataclass(frozen=True)
+class Network(Controller):
+    """A network as one candidate of the batched engine, with its units' model, simulated closed loop."""
+
+    candidates: Candidates
+    model: NeuronModel
+
+    def score(self, body: Body) -> list[float]:
+        """Its fitness on each of ``body``'s episodes (``engine.simulate``, the body's sensors heard)."""
+        sim = simulate(self.candidates, self.model, body)
+        return per_episode(sim.fitness, sim.extras)
+
+
+@dataclass(frozen=True)
+class OpenLoop(Controller):
+    """Commands (T, 1, n_actuators) played open loop: the CPG's."""
+
+    fire: torch.Tensor
+
+    def score(self, body: Body) -> list[float]:
+        """Its fitness on each of ``body``'s episodes (``body.rollout``)."""
+        roll = body.rollout(self.fire)
+        return per_episode(roll.fitness, roll.extras)
