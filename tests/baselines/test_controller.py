@@ -15,6 +15,8 @@ pytest.importorskip("mujoco")
 
 from torchgrow.bodies.mujoco.terrain import HOLDOUT_BASE  # noqa: E402
 
+pytestmark = pytest.mark.integration  # MuJoCo physics
+
 
 @pytest.mark.parametrize("method", list(ROUGH_BUDGETS))
 def test_the_final_score_is_the_controllers_on_the_held_out_terrains(method, small_rough, rough_runs):

@@ -14,6 +14,8 @@ pytest.importorskip("mujoco")
 
 from torchgrow.bodies.mujoco.terrain import HOLDOUT_BASE, TerrainPlan  # noqa: E402
 
+pytestmark = pytest.mark.integration  # MuJoCo physics
+
 ROUGH_BODY = {"steps": 20, "threads": 1, "terrain": {"bumps": 0.02, "slope": 5.0, "episodes": 3, "holdout": 2}}
 OWN_GENERATOR = ("cmaes", "neat", "cpg")
 """The methods whose terrains come from a torch generator of their own (their search draws from numpy or random)."""

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pytest
+
 from tests.baselines.conftest import counted
 from torchgrow.baselines import run_grow
 from torchgrow.growth import grow_network
@@ -25,6 +27,7 @@ def test_grow_stops_before_a_batch_would_exceed_the_budget(small_biped):
     assert r.neurons >= 2
 
 
+@pytest.mark.integration  # MuJoCo physics
 def test_growth_on_rough_ground_spends_flat_episodes_then_rough_ones(small_rough, rough_runs):
     """Flat stage: 12 + 2 x 8 candidates of 1 episode; rough: (12 + 2 x 12) of 2, the elite rescored: the plan's 100."""
     r = rough_runs["grow"]
@@ -34,6 +37,7 @@ def test_growth_on_rough_ground_spends_flat_episodes_then_rough_ones(small_rough
     assert [e for e, _ in r.curve] == [28 + 24, 28 + 48, 28 + 72]  # the curve is the rough stage's only
 
 
+@pytest.mark.integration  # MuJoCo physics
 def test_growth_cut_by_the_budget_keeps_its_cut_module_in_the_network_it_scores(small_rough):
     rough = run_grow(small_rough, seed=0, budget=80)  # the rough module's second generation does not fit
     assert rough.extra["cut_by_budget"] and rough.evaluations == 28 + 48 and rough.extra["stage"] == "rough"

@@ -25,6 +25,7 @@ def test_a_recorder_counting_episodes_charges_each_candidate_its_terrains():
     assert r.extra == {} and r.held_out is None and r.final_fitness == 0.5
 
 
+@pytest.mark.integration  # MuJoCo physics
 @pytest.mark.parametrize("method", [m for m in ROUGH_BUDGETS if m != "grow"])
 def test_every_peer_on_rough_ground_spends_episodes_within_its_budget(method, small_rough, rough_runs):
     """A peer's candidate costs its 2 drawn terrains; the run stops when its next generation would not fit."""

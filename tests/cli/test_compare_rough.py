@@ -25,6 +25,7 @@ def test_the_rough_plan_counts_episodes_and_refuses_a_budget_below_a_first_gener
     assert plan(["task=mujoco_trot_rough", "methods=grow", "budget=160", f"out={tmp_path / 'o'}"]).budget == 160
 
 
+@pytest.mark.integration  # MuJoCo physics
 def test_a_tiny_rough_comparison_reports_held_out_distances_as_the_final_fitness(tmp_path, monkeypatch):
     """grow (flat stage, then rough), fixed_es and cpg on the reduced rough task: rows, held out, episodes."""
     pytest.importorskip("cma")
