@@ -6,6 +6,8 @@ import pytest
 
 from tests.baselines.conftest import counted
 from torchgrow.baselines import run_grow
+from torchgrow.baselines.report import summary_rows
+from torchgrow.cli.compare import _line
 from torchgrow.growth import grow_network
 
 
@@ -45,3 +47,5 @@ def test_growth_cut_by_the_budget_keeps_its_cut_module_in_the_network_it_scores(
     flat = run_grow(small_rough, seed=0, budget=20)  # cut in the flat stage: no point on rough ground
     assert flat.extra["cut_by_budget"] and flat.evaluations == 20 and flat.extra["stage"] == "flat"
     assert flat.curve == [] and flat.neurons == 4 and flat.held_out is not None  # its flat module on the held-out set
+    assert summary_rows([flat], {})[0][5:7] == [f"{flat.held_out:.3f}", "none"]  # no best on drawn terrains
+    assert "no generation on the last stage's ground" in _line(flat)

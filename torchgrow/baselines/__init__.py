@@ -30,7 +30,7 @@ On rough ground (``mujoco_trot_rough``: growth's flat stage, then its rough
 stage; the peers on the rough body alone) every method trains on terrains
 drawn per generation from a generator seeded with the run's seed, the budget
 counts episodes, and every final controller is scored on the held-out terrains
-(``ground.py``).
+(``ground.py``, ``controller.py``).
 
 The peers ``cma`` and ``neat-python`` are the optional extra ``baselines``.
 """

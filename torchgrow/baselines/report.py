@@ -200,7 +200,8 @@ def summary_rows(
             best = span([r.final_fitness for r in runs], "{:.3f}")
             if ceiling:
                 of_max = span([100 * r.final_fitness / ceiling for r in runs], "{:.0f}")
-        drawn = [span([r.best_fitness for r in runs], "{:.3f}")] if held_out else []
+        trained = [r.best_fitness for r in runs if r.curve]  # growth cut before its last stage has none
+        drawn = [span(trained, "{:.3f}") if trained else "none"] if held_out else []
         rows.append(
             [
                 method,
@@ -251,7 +252,8 @@ def _held_out_note(results: Sequence[BaselineResult], measure: str) -> str:
         f" The final fitness is each method's final controller scored on the {'/'.join(map(str, terrains))} "
         "held-out terrains (seeds 2^31 + i, which no training draw can give), the mean over them; "
         f"`best on drawn terrains{measure}` is the best mean over a generation's drawn training terrains seen in "
-        "training (the best of many noisy draws; growth's on its last stage only); `% of ceiling` is of the "
+        "training (the best of many noisy draws; growth's on its last stage only, none for a run the budget cut "
+        "before it); `% of ceiling` is of the "
         "held-out distance. The budget counts episodes simulated: a candidate scored on k terrains costs k."
     )
 

@@ -26,7 +26,7 @@ Settings are ``key=value`` words:
   adds the supplementary ``neat_sadm`` and ``cpg``, leaving out a method the
   task does not support: ``cpg`` needs legs); ``seeds=0,1,2`` or ``seeds=0-4``
   (default 0-4);
-* ``budget=N`` evaluations per run (default: what the modules the task's plan
+* ``budget=N`` evaluations per run, episodes on rough ground (default: what the modules the task's plan
   lists may use, ``Task.plan_budget``: 92100 for the biped walk, 184200 for
   the trot, 242800 for the vision task, 23040 for the MuJoCo trot, 62720
   episodes for the rough trot);
@@ -232,10 +232,10 @@ def _line(r: BaselineResult) -> str:
     reached = r.evals_to_reached
     if r.held_out is not None:
         terrains, candidates = len(r.extra.get("held_out", [])), r.extra.get("candidates")
+        drawn = f"best {r.best_fitness:g} on drawn terrains" if r.curve else "no generation on the last stage's ground"
         return (
-            f"{r.task} {r.method} seed {r.seed}: held out {r.held_out:.4f} on {terrains} terrains, best "
-            f"{r.best_fitness:g} on drawn terrains, after {r.evaluations} episodes ({candidates} candidates), "
-            f"{r.neurons} neurons, {r.wall_s:.1f} s"
+            f"{r.task} {r.method} seed {r.seed}: held out {r.held_out:.4f} on {terrains} terrains, {drawn}, "
+            f"after {r.evaluations} episodes ({candidates} candidates), {r.neurons} neurons, {r.wall_s:.1f} s"
         )
     if r.max_fitness is None:
         best, at_95 = f"best {r.best_fitness:g} (no known maximum)", "95% n/a"
