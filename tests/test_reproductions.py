@@ -23,6 +23,8 @@ from torchgrow.engine import simulate_network
 from torchgrow.growth import at_maximum, grow_network
 from torchgrow.report.claims import claim
 
+pytestmark = pytest.mark.integration  # whole experiment runs, in-process (minutes each on a loaded machine)
+
 CONF = Path(__file__).resolve().parents[1] / "conf"
 EXPERIMENTS = sorted(p.stem for p in (CONF / "experiment").glob("*.yaml") if not p.stem.startswith("mujoco_"))
 """The physics experiments have no maximum: docs/physics.md measures them against their peers."""
