@@ -1,4 +1,4 @@
-"""The wheel carries the top-level ``conf/`` tree as ``torchgrow/conf`` (``torchgrow.config_tree``).
+"""The wheel carries the top-level ``conf/`` tree as ``torchgrow/conf`` (``torchgrow.config.tree``).
 
 Everything else is in ``pyproject.toml``.
 """

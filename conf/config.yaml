@@ -7,7 +7,7 @@ defaults:
   - placement: free
   - es: default
   - evaluator: local   # ray: a physics body's generations over Ray actors (docs/cluster.md)
-  - override hydra/job_logging: none   # the run's lines go to its grow.log (torchgrow.run.Tee)
+  - override hydra/job_logging: none   # the run's lines go to its grow.log (torchgrow.run.runner.Tee)
   - _self_
 
 seed: 0          # seeds the one torch.Generator every random draw comes from

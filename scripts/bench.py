@@ -16,10 +16,10 @@ with ``torchgrow.engine``:
   (target <= 25%);
 * with ``--ray-actors N`` (default 2; 0 skips it; needs ``torchgrow[ray]``), the
   same physics generation over N Ray actors of one MuJoCo thread each beside
-  the local evaluator on ``--threads`` threads, as a ratio (``torchgrow.bench_ray``).
+  the local evaluator on ``--threads`` threads, as a ratio (``torchgrow.bench.cluster``).
 
-Prints a table, or with ``--json`` a JSON object (``torchgrow.bench.run``).
-The logic lives in ``torchgrow.bench``.
+Prints a table, or with ``--json`` a JSON object (``torchgrow.bench.speed.run``).
+The logic lives in ``torchgrow.bench.speed``.
 """
 
 from __future__ import annotations
@@ -28,17 +28,17 @@ import argparse
 import importlib.util
 import json
 
-from torchgrow.bench import PLANS, build, python_fitness, run, table
+from torchgrow.bench.speed import PLANS, build, python_fitness, run, table
 
 __all__ = ["PLANS", "build", "main", "python_fitness"]
 
 
 def _ray(args: argparse.Namespace, result: dict) -> list[str]:
-    """Add the Ray comparison to ``result`` (``torchgrow.bench_ray``); its table lines."""
+    """Add the Ray comparison to ``result`` (``torchgrow.bench.cluster``); its table lines."""
     if importlib.util.find_spec("ray") is None:
         result["ray"] = "not installed (pip install 'torchgrow[ray]')"
         return []
-    from torchgrow.bench_ray import bench_ray, ray_table
+    from torchgrow.bench.cluster import bench_ray, ray_table
 
     result |= bench_ray(
         args.candidates,

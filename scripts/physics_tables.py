@@ -20,9 +20,9 @@ from pathlib import Path
 from torchgrow.baselines.task import load_task
 from torchgrow.bodies import make_body
 from torchgrow.engine import simulate_network
-from torchgrow.io import load_network
-from torchgrow.neurons import FIRING_LEVEL
-from torchgrow.physics_report import (
+from torchgrow.network.file import load_network
+from torchgrow.network.neurons import FIRING_LEVEL
+from torchgrow.report.physics import (
     bench_lines,
     combined_table,
     equal_evaluations,

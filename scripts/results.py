@@ -7,7 +7,7 @@ it tabulates, per stage, the median and range over seeds of the best fitness,
 its share of the maximum, neurons, modules, generations, evaluations and wall
 time, beside the thesis' own figures, and copies the leg trace and
 fitness-per-module figures of the median run next to the page.  A legged
-experiment also gets its gaits, stride or shuffle (``torchgrow.bodies.gait``):
+experiment also gets its gaits, stride or shuffle (``torchgrow.bodies.legged.gait``):
 each run's ``gait`` from its summary, or, for a summary written before there
 was one, recomputed by simulating its ``network.json`` again.  The page is
 built by ``torchgrow.report.page``; the thesis' claims are ``torchgrow.report.claims``.

@@ -29,7 +29,7 @@ import torch
 
 from torchgrow.bodies import make_body
 from torchgrow.engine import simulate_network
-from torchgrow.io import NetworkFileError, load_network, network_from_dict, network_to_dict
+from torchgrow.network.file import NetworkFileError, load_network, network_from_dict, network_to_dict
 
 
 def scripted_trot(steps: int, half: int = 25) -> torch.Tensor:

@@ -8,7 +8,7 @@ import pytest
 import torch
 from omegaconf import OmegaConf
 
-from torchgrow.config import validate
+from torchgrow.config.validation import validate
 from torchgrow.growth import GrowthState, Hooks, grow_network
 
 torch.set_num_threads(min(2, torch.get_num_threads()))

@@ -10,10 +10,10 @@ import torch
 
 from torchgrow.bodies import Biped, Body, Episode, Rollout
 from torchgrow.engine import FitnessError, evaluate, network_candidates, simulate, simulate_network
-from torchgrow.es import MuPlusLambda
-from torchgrow.genome import GenomeSpec
-from torchgrow.network import ModularNetwork
-from torchgrow.placement import Placement
+from torchgrow.evolve.es import MuPlusLambda
+from torchgrow.evolve.genome import GenomeSpec
+from torchgrow.network.modular import ModularNetwork
+from torchgrow.network.placement import Placement
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
 from bench import python_fitness  # noqa: E402
@@ -138,8 +138,8 @@ class _Countdown(Episode):
 
 def test_the_closed_loop_stops_once_every_copy_is_done_and_a_done_copy_stops_scoring():
     from torchgrow.engine import run_closed_loop
-    from torchgrow.genome import Candidates
-    from torchgrow.neurons import MP
+    from torchgrow.evolve.genome import Candidates
+    from torchgrow.network.neurons import MP
 
     # one MP neuron inhibiting itself: it fires at steps 0, 2, 4, ... (rest output -1, so s(0) = +1)
     cand = Candidates(torch.zeros(3, 1, 0), -torch.ones(3, 1, 1), {}, [0])

@@ -123,21 +123,22 @@ def with_packages(graph: Mapping[str, set[str]], root: str = "torchgrow") -> Gra
 
 
 LAYERS = (
-    ("atomic", "writable", "config_tree", "neurons", "plan", "placement", "physics_report", "bodies"),
-    ("module", "network", "genome", "es", "inspection", "io"),
+    ("files", "bodies"),
+    ("network",),
+    ("evolve",),
     ("engine", "evaluator", "figures"),
-    ("settings", "schema", "config", "resources"),
+    ("config",),
     ("growth",),
-    ("checkpoint", "progress", "dashboard", "report", "baselines", "bench", "bench_ray"),
-    ("run",),
+    ("report", "baselines", "bench", "run"),
     ("cli",),
     ("",),
 )
-"""torchgrow's units (top-level modules and subpackages), bottom layer first; ``""`` is the facade ``torchgrow``.
+"""torchgrow's units (subpackages and the loose ``engine``), bottom layer first; ``""`` is the facade ``torchgrow``.
 
-Foundations that import no other unit (the bodies among them: a body knows no network, engine or file
-format); the network, its genome and file; simulating and scoring; configuration; growth; what is built
-on growth; the run; the command lines; the public names.  A unit may import its own layer's or lower ones.
+Foundations that import no other unit (writing files; the bodies: a body knows no network, engine or file
+format); the network (neurons, modules, placement, its file and tables); evolving a module (genome, ES);
+simulating and scoring; configuration; growth; what is built on growth (the run, the results page, the
+peers, the benchmarks); the command lines; the public names.  A unit may import its own layer's or lower ones.
 """
 
 
@@ -233,7 +234,7 @@ def _package(tmp_path: Path, files: Mapping[str, str]) -> Graph:
 def test_torchgrow_has_no_import_cycle_package_inits_included():
     graph = with_packages(import_graph())
     assert len(graph) >= len(list((ROOT / "torchgrow").rglob("*.py"))) > 50
-    assert "torchgrow.figures" in graph["torchgrow.run"] and "torchgrow.bodies.base" in graph["torchgrow.bodies"]
+    assert "torchgrow.figures" in graph["torchgrow.run.runner"] and "torchgrow.bodies.base" in graph["torchgrow.bodies"]
     assert "torchgrow.bodies" in graph["torchgrow.engine"]  # engine imports bodies.base: bodies/__init__ runs
     cycles = find_cycles(graph)
     assert not cycles, "import cycles in torchgrow:\n" + "\n".join(" -> ".join(c) for c in cycles)
@@ -251,7 +252,7 @@ def test_the_layer_check_finds_an_upward_arrow_and_an_unplaced_unit():
     graph = {"torchgrow.bodies.integration": {"torchgrow.engine"}, "torchgrow.engine": set(), "torchgrow.new": set()}
     assert upward_arrows(graph) == [
         "new: in no layer of LAYERS",
-        "torchgrow.bodies.integration -> torchgrow.engine (layer 0 imports layer 2)",
+        "torchgrow.bodies.integration -> torchgrow.engine (layer 0 imports layer 3)",
     ]
 
 

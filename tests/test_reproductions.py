@@ -17,8 +17,8 @@ from pathlib import Path
 import pytest
 from hydra import compose, initialize_config_dir
 
-import torchgrow.config  # noqa: F401 -- registers the config schemas
-from torchgrow.config import validate
+import torchgrow.config.validation  # noqa: F401 -- registers the config schemas
+from torchgrow.config.validation import validate
 from torchgrow.engine import simulate_network
 from torchgrow.growth import at_maximum, grow_network
 from torchgrow.report.claims import claim
@@ -45,7 +45,7 @@ def _grow(name: str, seed: int):
 
 
 def _gait_word(name: str, result) -> str:
-    """Stride or shuffle (torchgrow/bodies/gait.py) of a run's final network on its last stage's body."""
+    """Stride or shuffle (torchgrow/bodies/legged/gait.py) of a run's final network on its last stage's body."""
     with initialize_config_dir(config_dir=str(CONF), version_base=None):
         cfg = compose(config_name="config", overrides=[f"+experiment={name}", "quiet=true"])
     body = validate(cfg).stages[-1].body

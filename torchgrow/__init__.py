@@ -6,17 +6,17 @@ only the newest evolved by a (mu + lambda) ES, earlier ones frozen.
 """
 
 from torchgrow.bodies import BODIES, Biped, Body, BodySpec, make_body, register_body
-from torchgrow.config import ConfigError, Settings, Stage, validate
+from torchgrow.config.validation import ConfigError, Settings, Stage, validate
 from torchgrow.engine import FitnessError, evaluate, simulate, simulate_network
-from torchgrow.es import ESState, MuPlusLambda
-from torchgrow.genome import GenomeSpec, Population
+from torchgrow.evolve.es import ESState, MuPlusLambda
+from torchgrow.evolve.genome import GenomeSpec, Population
 from torchgrow.growth import GrowthObserver, GrowthState, Hooks, grow_network
-from torchgrow.io import NetworkFileError, load_network, save_network
-from torchgrow.module import GrowthModule
-from torchgrow.network import ModularNetwork
-from torchgrow.neurons import NEURONS, get_neuron
-from torchgrow.placement import PLACEMENTS, Placement
-from torchgrow.run import grow
+from torchgrow.network.file import NetworkFileError, load_network, save_network
+from torchgrow.network.modular import ModularNetwork
+from torchgrow.network.module import GrowthModule
+from torchgrow.network.neurons import NEURONS, get_neuron
+from torchgrow.network.placement import PLACEMENTS, Placement
+from torchgrow.run.runner import grow
 
 __version__ = "0.1.0"
 

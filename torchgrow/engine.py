@@ -23,9 +23,9 @@ from typing import Any
 import torch
 
 from torchgrow.bodies.base import Body, Episode, pool_episodes
-from torchgrow.genome import Candidates, GenomeSpec, Population
-from torchgrow.network import ModularNetwork
-from torchgrow.neurons import FIRING_LEVEL, NeuronModel
+from torchgrow.evolve.genome import Candidates, GenomeSpec, Population
+from torchgrow.network.modular import ModularNetwork
+from torchgrow.network.neurons import FIRING_LEVEL, NeuronModel
 
 
 class FitnessError(RuntimeError):

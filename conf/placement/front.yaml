@@ -1,4 +1,4 @@
-# Placement policy 'front' (thesis 6.4); see torchgrow/placement.py.
+# Placement policy 'front' (thesis 6.4); see torchgrow/network/placement.py.
 defaults:
   - /schema/placement/placement@_here_
   - _self_

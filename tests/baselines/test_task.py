@@ -7,7 +7,7 @@ import math
 import pytest
 
 from torchgrow.baselines import DEFAULT_METHODS, METHODS, TASKS, load_task
-from torchgrow.config import ConfigError
+from torchgrow.config.validation import ConfigError
 
 
 def test_the_trot_keeps_the_thesis_network_and_budget_although_it_may_grow_more_modules():

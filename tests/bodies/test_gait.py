@@ -7,7 +7,7 @@ import pytest
 import torch
 
 from torchgrow.bodies import Biped
-from torchgrow.bodies.gait import combined_metrics, gait_metrics
+from torchgrow.bodies.legged.gait import combined_metrics, gait_metrics
 
 BAND = (10, 40)  # the 50-position actuator's ground contact (5.4, Fig. 5-8)
 WALK = (("left",), ("right",))

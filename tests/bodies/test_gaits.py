@@ -8,8 +8,8 @@ import pytest
 import torch
 
 from torchgrow.bodies import GAITS, LeggedBody, Quadruped, gait_max_fitness, make_body
-from torchgrow.bodies.legged import Actuator
-from torchgrow.bodies.stride import StrideRule
+from torchgrow.bodies.legged.body import Actuator
+from torchgrow.bodies.legged.stride import StrideRule
 
 
 def _tiny(body: LeggedBody, positions: int = 4, contact=(1, 3), steps: int = 5) -> LeggedBody:
@@ -91,7 +91,7 @@ def test_maxima_of_the_thesis_bodies():
     assert make_body("biped").max_fitness == 454
     assert make_body("biped", actuator=50).max_fitness == 489
     assert make_body("biped", range=2, dof=2).max_fitness == 436
-    # one more step than 454: the split step into anti-phase earns the partners' 2/3 (rule in legged.py)
+    # one more step than 454: the split step into anti-phase earns the partners' 2/3 (rule in bodies/legged/body.py)
     assert make_body("quadruped").max_fitness == pytest.approx(454 + 2 / 3)
     assert make_body("quadruped", range=2, dof=2).max_fitness == pytest.approx(436 + 2 / 3)
     jump = make_body("biped", gait="jump").max_fitness
@@ -249,7 +249,7 @@ def test_forced_reset_dynamic_programme_drives_a_disarmed_group_forward():
     """The forced maxima equal the free ones (the best walks swing to the reset point anyway), so check the move."""
     import numpy as np
 
-    from torchgrow.bodies.stride import _move
+    from torchgrow.bodies.legged.stride import _move
 
     pos, armed = np.meshgrid(np.arange(7), np.array([False, True]), indexing="ij")
     for rule, driven in [(StrideRule(1, False, drive_from=3), {2, 3}), (StrideRule(1, False), set())]:

@@ -11,14 +11,14 @@ from omegaconf import OmegaConf
 from tests.conftest import tiny_config
 from torchgrow.bodies import make_body
 from torchgrow.bodies.integration import IntegrationBody
-from torchgrow.config import validate
+from torchgrow.config.validation import validate
 from torchgrow.engine import network_candidates, run_network
-from torchgrow.genome import GenomeSpec, Population
+from torchgrow.evolve.genome import GenomeSpec, Population
 from torchgrow.growth import Hooks, grow_network
 from torchgrow.growth.parts import bind_parts
-from torchgrow.io import network_to_dict, save_network
-from torchgrow.network import ModularNetwork
-from torchgrow.placement import Placement
+from torchgrow.network.file import network_to_dict, save_network
+from torchgrow.network.modular import ModularNetwork
+from torchgrow.network.placement import Placement
 
 
 def _eye() -> ModularNetwork:

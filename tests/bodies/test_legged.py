@@ -8,7 +8,7 @@ import pytest
 import torch
 
 from torchgrow.bodies import Biped, make_body, walk_max_fitness
-from torchgrow.bodies.legged import ACTUATORS, Actuator
+from torchgrow.bodies.legged.body import ACTUATORS, Actuator
 
 
 def _fire(seq: list[tuple[int, int]]) -> torch.Tensor:

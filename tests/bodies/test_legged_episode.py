@@ -1,4 +1,4 @@
-"""The step-counting legs closed loop: the network hears its hip positions (torchgrow/bodies/legged_episode.py)."""
+"""The step-counting legs closed loop: the network hears its hip positions (torchgrow/bodies/legged/episode.py)."""
 
 from __future__ import annotations
 
@@ -7,9 +7,9 @@ import torch
 
 from torchgrow.bodies import make_body
 from torchgrow.engine import run_closed_loop, simulate
-from torchgrow.genome import GenomeSpec
-from torchgrow.network import ModularNetwork
-from torchgrow.placement import Placement
+from torchgrow.evolve.genome import GenomeSpec
+from torchgrow.network.modular import ModularNetwork
+from torchgrow.network.placement import Placement
 
 CPU = torch.device("cpu")
 

@@ -9,11 +9,11 @@ pytest.importorskip("mujoco")
 
 from torchgrow.bodies import make_body  # noqa: E402
 from torchgrow.bodies.mujoco.body import power_strokes  # noqa: E402
-from torchgrow.config import ConfigError, validate  # noqa: E402
+from torchgrow.config.validation import ConfigError, validate  # noqa: E402
 from torchgrow.engine import network_candidates, run_closed_loop, simulate_network  # noqa: E402
-from torchgrow.genome import GenomeSpec  # noqa: E402
-from torchgrow.network import ModularNetwork  # noqa: E402
-from torchgrow.placement import Placement  # noqa: E402
+from torchgrow.evolve.genome import GenomeSpec  # noqa: E402
+from torchgrow.network.modular import ModularNetwork  # noqa: E402
+from torchgrow.network.placement import Placement  # noqa: E402
 
 pytestmark = pytest.mark.integration  # MuJoCo physics
 

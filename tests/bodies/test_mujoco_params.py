@@ -14,7 +14,7 @@ pytest.importorskip("mujoco")
 from torchgrow.bodies import registry
 from torchgrow.bodies.mujoco.body import PhysicsLegged
 from torchgrow.bodies.mujoco.params import PhysicsParams
-from torchgrow.schema import body_schema
+from torchgrow.config.schema import body_schema
 
 CONF = Path(__file__).resolve().parents[2] / "conf" / "body"
 BAD = {

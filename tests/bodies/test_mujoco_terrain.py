@@ -11,7 +11,7 @@ pytest.importorskip("mujoco")
 from tests.bodies.test_mujoco import trot  # noqa: E402
 from torchgrow.bodies import make_body  # noqa: E402
 from torchgrow.bodies.mujoco.terrain import HOLDOUT_BASE, TerrainPlan, half_height, tile_names, tile_tops  # noqa: E402
-from torchgrow.config import ConfigError, validate  # noqa: E402
+from torchgrow.config.validation import ConfigError, validate  # noqa: E402
 
 pytestmark = pytest.mark.integration  # MuJoCo physics
 

@@ -15,7 +15,7 @@ import torch
 
 from torchgrow.bodies import registry
 from torchgrow.bodies.base import Body, Rollout
-from torchgrow.config import ConfigError, validate
+from torchgrow.config.validation import ConfigError, validate
 
 ROOT = Path(__file__).resolve().parents[2]
 TUTORIAL = ROOT / "docs" / "tutorial.md"
@@ -111,7 +111,7 @@ def test_an_installed_package_adds_bodies_through_its_entry_points(tmp_path, mon
     (tmp_path / "my_counter.py").write_text(
         "from dataclasses import dataclass\n"
         "import torchgrow\n"
-        "from torchgrow.bodies.legged import Biped\n"
+        "from torchgrow.bodies.legged.body import Biped\n"
         "@dataclass(frozen=True)\n"
         "class Params:\n"
         "    steps: int = 40\n"

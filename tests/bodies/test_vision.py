@@ -8,10 +8,10 @@ import torch
 from torchgrow.bodies import make_body
 from torchgrow.bodies.vision import PATTERNS, VisionBody, pixel_values, sensor_order
 from torchgrow.engine import run_network, simulate
-from torchgrow.genome import Candidates, GenomeSpec, Population
-from torchgrow.network import ModularNetwork
-from torchgrow.neurons import get_neuron
-from torchgrow.placement import Placement
+from torchgrow.evolve.genome import Candidates, GenomeSpec, Population
+from torchgrow.network.modular import ModularNetwork
+from torchgrow.network.neurons import get_neuron
+from torchgrow.network.placement import Placement
 
 
 def test_sensors_run_from_the_centre_outwards_so_a_small_grid_is_a_prefix():

@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from tests.conftest import HANG_GUARD_S
-from torchgrow.resources import largest_evaluation, memory_problem
+from torchgrow.run.resources import largest_evaluation, memory_problem
 
 ROOT = Path(__file__).resolve().parents[2]
 GROW = str(ROOT / "scripts" / "grow.py")

@@ -19,7 +19,7 @@ ROOT = Path(__file__).resolve().parents[2]
 def grown_run(tmp_path_factory) -> Path:
     """A real (tiny) run directory with summary.json and network.json."""
     from tests.conftest import tiny_config
-    from torchgrow.run import grow
+    from torchgrow.run.runner import grow
 
     run_dir = tmp_path_factory.mktemp("sim") / "run"
     grow(tiny_config(**{"growth.module_sizes": [2, 2], "growth.generations": 3}), run_dir, stream=io.StringIO())

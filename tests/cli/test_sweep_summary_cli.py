@@ -123,7 +123,7 @@ def test_bad_multirun_dirs_exit_2_with_one_line(tmp_path, capsys):
 def _compose(launcher: str):
     from hydra import compose, initialize_config_dir
 
-    import torchgrow.config  # noqa: F401  (registers the config schemas with Hydra)
+    import torchgrow.config.validation  # noqa: F401  (registers the config schemas with Hydra)
 
     with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base=None):
         return compose("config", overrides=[f"hydra/launcher={launcher}"], return_hydra_config=True)

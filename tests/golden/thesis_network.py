@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import torch
 
-from torchgrow.module import GrowthModule
-from torchgrow.network import ModularNetwork
+from torchgrow.network.modular import ModularNetwork
+from torchgrow.network.module import GrowthModule
 
 SIZES = (2, 2, 3)
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from torchgrow.bodies import make_body
 from torchgrow.engine import simulate_network
-from torchgrow.io import network_from_dict
+from torchgrow.network.file import network_from_dict
 
 
 def _sadm(neuron: int, threshold: float) -> dict:

@@ -51,7 +51,7 @@ from torchgrow.baselines.ground import Draws
 from torchgrow.baselines.result import BaselineResult, Recorder
 from torchgrow.baselines.task import Task
 from torchgrow.engine import evaluate
-from torchgrow.genome import GenomeSpec, Population
+from torchgrow.evolve.genome import GenomeSpec, Population
 
 POPSIZE = 100
 SIGMA0 = 0.5

@@ -24,8 +24,8 @@ import torch
 
 from torchgrow.bodies.base import Body
 from torchgrow.engine import simulate
-from torchgrow.genome import Candidates
-from torchgrow.neurons import NeuronModel
+from torchgrow.evolve.genome import Candidates
+from torchgrow.network.neurons import NeuronModel
 
 
 def per_episode(fitness: torch.Tensor, extras: dict[str, Any]) -> list[float]:

@@ -11,8 +11,8 @@ parameter, every weight and one status gene per connection.
 from __future__ import annotations
 
 from torchgrow.baselines.task import Task
-from torchgrow.genome import GenomeSpec
-from torchgrow.network import ModularNetwork
+from torchgrow.evolve.genome import GenomeSpec
+from torchgrow.network.modular import ModularNetwork
 
 
 def fixed_spec(task: Task, n: int) -> GenomeSpec:

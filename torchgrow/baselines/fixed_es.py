@@ -29,7 +29,7 @@ from torchgrow.baselines.controller import Network
 from torchgrow.baselines.fixed import fixed_spec
 from torchgrow.baselines.result import BaselineResult, Recorder
 from torchgrow.baselines.task import Task
-from torchgrow.es import MuPlusLambda
+from torchgrow.evolve.es import MuPlusLambda
 from torchgrow.growth import ModuleProgress
 from torchgrow.growth.module import first_population, next_generation
 

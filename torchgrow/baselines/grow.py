@@ -40,13 +40,13 @@ import torch
 from torchgrow.baselines.controller import Network
 from torchgrow.baselines.result import BaselineResult, BudgetSpent, Recorder
 from torchgrow.baselines.task import Task
+from torchgrow.config.settings import Settings, Stage
 from torchgrow.engine import network_candidates
-from torchgrow.es import ESState
+from torchgrow.evolve.es import ESState
 from torchgrow.growth import GrowthObserver, GrowthState, ModuleRecord, grow_network
 from torchgrow.growth.module import finish_module, module_spec
 from torchgrow.growth.stage import module_body
-from torchgrow.network import ModularNetwork
-from torchgrow.settings import Settings, Stage
+from torchgrow.network.modular import ModularNetwork
 
 
 class _Budget(GrowthObserver):

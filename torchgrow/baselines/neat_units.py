@@ -29,8 +29,8 @@ from typing import Any
 import numpy as np
 import torch
 
-from torchgrow.genome import Candidates
-from torchgrow.neurons import SADM, NeuronModel, Params, ParamSpec, State, sadm_step
+from torchgrow.evolve.genome import Candidates
+from torchgrow.network.neurons import SADM, NeuronModel, Params, ParamSpec, State, sadm_step
 
 
 def neat_sigmoid_step(

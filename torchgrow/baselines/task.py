@@ -50,12 +50,12 @@ from dataclasses import dataclass, field, replace
 
 from torchgrow.baselines.ground import Ground, ground_of
 from torchgrow.bodies import Body
-from torchgrow.config import ConfigError, Settings, validate
-from torchgrow.config_tree import config_dir
-from torchgrow.settings import Stage
+from torchgrow.config.settings import Stage
+from torchgrow.config.tree import config_dir
+from torchgrow.config.validation import ConfigError, Settings, validate
 
 CONF_DIR = config_dir()
-"""The project's Hydra config tree (``torchgrow.config_tree``)."""
+"""The project's Hydra config tree (``torchgrow.config.tree``)."""
 
 TASKS: dict[str, str] = {
     "biped_walk": "biped walk {L},{R}, 180 positions, range 1, SADM (6.2, Fig. 6-10)",
@@ -179,7 +179,7 @@ def load_task(name: str, *, overrides: list[str] | None = None) -> Task:
         raise ConfigError(f"task={name!r}: unknown task; expected one of: {', '.join(TASKS)}")
     from hydra import compose, initialize_config_dir
 
-    from torchgrow.schema import register_bodies
+    from torchgrow.config.schema import register_bodies
 
     register_bodies()
     with initialize_config_dir(config_dir=str(CONF_DIR), version_base=None):

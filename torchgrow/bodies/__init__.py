@@ -5,7 +5,7 @@ from __future__ import annotations
 from torchgrow.bodies.base import Body, Episode, Rollout
 from torchgrow.bodies.dual import DualGaitBody
 from torchgrow.bodies.integration import IntegrationBody
-from torchgrow.bodies.legged import (
+from torchgrow.bodies.legged.body import (
     ACTUATORS,
     GAITS,
     Actuator,
@@ -14,6 +14,7 @@ from torchgrow.bodies.legged import (
     Quadruped,
     walk_max_fitness,
 )
+from torchgrow.bodies.legged.stride import StrideRule, gait_max_fitness
 from torchgrow.bodies.mujoco import MujocoBiped, MujocoQuadruped, PhysicsLegged
 from torchgrow.bodies.mujoco.params import PhysicsParams
 from torchgrow.bodies.registry import (
@@ -28,7 +29,6 @@ from torchgrow.bodies.registry import (
     register_body,
     unknown_body,
 )
-from torchgrow.bodies.stride import StrideRule, gait_max_fitness
 from torchgrow.bodies.vision import PATTERNS, VisionBody
 
 for _name, _factory in {

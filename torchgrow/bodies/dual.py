@@ -23,8 +23,8 @@ from typing import Any
 import torch
 
 from torchgrow.bodies.base import Body, Rollout
-from torchgrow.bodies.gait import combined_metrics
-from torchgrow.bodies.legged import LeggedBody
+from torchgrow.bodies.legged.body import LeggedBody
+from torchgrow.bodies.legged.gait import combined_metrics
 
 
 class DualGaitBody(Body):

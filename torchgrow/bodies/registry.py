@@ -16,7 +16,7 @@ edits torchgrow:
 fields are the keys a config may set, with their defaults, and its
 ``__post_init__`` checks them, in that one place; the factory receives the
 params object, and the Hydra schema of ``body=<name>`` is derived from it
-(``torchgrow.schema``).  Without params the factory takes the settings as
+(``torchgrow.config.schema``).  Without params the factory takes the settings as
 keyword arguments.
 """
 

@@ -66,13 +66,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TextIO
 
-from torchgrow.atomic import atomic_write_text
 from torchgrow.baselines import DEFAULT_METHODS, METHODS, TASKS, BaselineResult, Task, load_task
 from torchgrow.baselines.figure import comparison_figure
 from torchgrow.baselines.report import curves_csv, markdown, read_results, runs_csv
 from torchgrow.cli.schedule import BACKENDS, run_parallel
-from torchgrow.config import ConfigError
+from torchgrow.config.validation import ConfigError
 from torchgrow.figures import save_figure
+from torchgrow.files.atomic import atomic_write_text
 
 OUTPUTS = ("compare.csv", "compare_curves.csv", "compare.md", "compare.png")
 KEYS = ("task", "methods", "seeds", "budget", "out", "device", "jobs", "backend", "extend")

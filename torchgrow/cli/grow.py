@@ -15,16 +15,16 @@ import hydra
 from omegaconf import DictConfig
 
 from torchgrow.bodies import BodyPluginError
-from torchgrow.checkpoint import CheckpointError
 from torchgrow.cli import preflight
-from torchgrow.config import ConfigError
-from torchgrow.config_tree import config_dir
-from torchgrow.io import NetworkFileError
-from torchgrow.run import RunError, grow
-from torchgrow.schema import register_bodies
+from torchgrow.config.schema import register_bodies
+from torchgrow.config.tree import config_dir
+from torchgrow.config.validation import ConfigError
+from torchgrow.network.file import NetworkFileError
+from torchgrow.run.checkpoint import CheckpointError
+from torchgrow.run.runner import RunError, grow
 
 CONF_DIR = str(config_dir())
-"""The project's Hydra config tree (``torchgrow.config_tree``: the wheel's copy, or ``conf/`` of a checkout)."""
+"""The project's Hydra config tree (``torchgrow.config.tree``: the wheel's copy, or ``conf/`` of a checkout)."""
 
 
 REFUSALS = (ConfigError, NetworkFileError, CheckpointError, BodyPluginError)

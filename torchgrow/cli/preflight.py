@@ -3,8 +3,8 @@
 Hydra creates the run directory (or the sweep's) before the task starts, and
 reports its own composition errors in many lines; so the command line is
 composed here first, in-process, with Hydra's compose API, once per job of a
-sweep, and each job's config is validated (``torchgrow.config.validate``), its
-plan's memory estimated (``torchgrow.resources``), its directory checked
+sweep, and each job's config is validated (``torchgrow.config.validation.validate``), its
+plan's memory estimated (``torchgrow.run.resources``), its directory checked
 (writable, holding no run) and, for a sweep, its launcher (Slurm's ``sbatch``,
 Ray).  ``resume=DIR`` is checked against the run it continues: overrides that
 leave its recorded config as it was are accepted, a differing one is refused by
@@ -29,10 +29,10 @@ from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
 from torchgrow.cli.hydra_errors import one_line, unparsable
-from torchgrow.config import ConfigError
-from torchgrow.run import accept, resumable, run_dir_is_fresh
-from torchgrow.schema import register_bodies
-from torchgrow.writable import unwritable
+from torchgrow.config.schema import register_bodies
+from torchgrow.config.validation import ConfigError
+from torchgrow.files.writable import unwritable
+from torchgrow.run.runner import accept, resumable, run_dir_is_fresh
 
 MULTIRUN = ("-m", "--multirun")
 HYDRA_OWN = ("hydra.", "hydra/")

@@ -29,9 +29,9 @@ from matplotlib.figure import Figure
 from torchgrow.bodies import Body, body_keys, make_body, unknown_body
 from torchgrow.engine import Simulation, simulate_network
 from torchgrow.figures import body_legs_figure, save_figure
-from torchgrow.io import NetworkFileError, load_network
-from torchgrow.neurons import FIRING_LEVEL
-from torchgrow.progress import gait_line, of_max
+from torchgrow.network.file import NetworkFileError, load_network
+from torchgrow.network.neurons import FIRING_LEVEL
+from torchgrow.run.progress import gait_line, of_max
 
 
 class UsageError(ValueError):

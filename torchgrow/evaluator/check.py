@@ -1,4 +1,4 @@
-"""The ``evaluator`` group checked into an ``EvaluatorPlan`` before any work (``torchgrow.config.validate``).
+"""The ``evaluator`` group checked into an ``EvaluatorPlan`` before any work (``torchgrow.config.validation.validate``).
 
 Every message names the key, the value and what is expected.  ``ray`` needs the
 ``ray`` package, bodies that are stepped (the physics bodies: each actor

@@ -1,6 +1,6 @@
 """Where a generation's population is scored: the ``evaluator`` group (beyond the thesis: 5.3's ES, scaled out).
 
-A frozen dataclass, so ``torchgrow.schema`` derives the Hydra schema of
+A frozen dataclass, so ``torchgrow.config.schema`` derives the Hydra schema of
 ``evaluator`` from it and its defaults live here only.  ``local`` (the default)
 scores the whole population in this process, as every run always has; ``ray``
 spreads a physics body's generation over ``actors`` Ray actors, each scoring a

@@ -26,7 +26,7 @@ from torchgrow.engine import FitnessError
 from torchgrow.evaluator.plan import EvaluatorPlan
 from torchgrow.evaluator.slices import bounds, join, take
 from torchgrow.evaluator.worker import SliceWorker
-from torchgrow.genome import GenomeSpec, Population
+from torchgrow.evolve.genome import GenomeSpec, Population
 
 
 class EvaluatorError(RuntimeError):

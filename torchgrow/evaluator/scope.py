@@ -9,7 +9,7 @@ import torch
 
 from torchgrow.bodies.base import Body
 from torchgrow.evaluator.plan import EvaluatorPlan
-from torchgrow.genome import GenomeSpec, Population
+from torchgrow.evolve.genome import GenomeSpec, Population
 
 Scorer = Callable[[GenomeSpec, Population, Body], torch.Tensor]
 """Scores a population as ``torchgrow.engine.evaluate`` does: ``(spec, pop, body) -> fitness (P,)``."""

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import torch
 
-from torchgrow.genome import Candidates
+from torchgrow.evolve.genome import Candidates
 
 
 def bounds(population: int, parts: int) -> list[tuple[int, int]]:

@@ -19,8 +19,8 @@ import torch
 
 from torchgrow.bodies import Body, make_body
 from torchgrow.engine import FitnessError, simulate
-from torchgrow.genome import Candidates
-from torchgrow.neurons import get_neuron
+from torchgrow.evolve.genome import Candidates
+from torchgrow.network.neurons import get_neuron
 
 BODIES_KEPT = 4
 """Bodies an actor keeps built, the most recently used: a rough-ground body is a new one each generation

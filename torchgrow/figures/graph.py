@@ -11,8 +11,8 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Circle, FancyArrowPatch, Patch, Rectangle
 
 from torchgrow.figures.legs import LEG_NAMES
-from torchgrow.inspection import connections, module_colour
-from torchgrow.network import ModularNetwork
+from torchgrow.network.modular import ModularNetwork
+from torchgrow.network.tables import connections, module_colour
 
 
 def _graph_layout(network: ModularNetwork) -> tuple[dict[str, tuple[float, float]], float]:

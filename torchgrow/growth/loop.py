@@ -30,8 +30,9 @@ from collections.abc import Sequence
 
 import torch
 
+from torchgrow.config.settings import Settings
 from torchgrow.evaluator import Scorer, open_evaluator
-from torchgrow.genome import GenomeSpec
+from torchgrow.evolve.genome import GenomeSpec
 from torchgrow.growth.module import (
     attempt_over,
     finish_module,
@@ -45,8 +46,7 @@ from torchgrow.growth.observer import GrowthObserver, Observers
 from torchgrow.growth.parts import bind_parts
 from torchgrow.growth.records import GrowthState
 from torchgrow.growth.stage import enter_stage, module_body, next_stage, stage_over
-from torchgrow.network import ModularNetwork
-from torchgrow.settings import Settings
+from torchgrow.network.modular import ModularNetwork
 
 
 def grow_network(

@@ -16,13 +16,13 @@ from dataclasses import replace
 import torch
 
 from torchgrow.bodies.base import Body
+from torchgrow.config.plans import GrowthPlan
+from torchgrow.config.settings import Stage
 from torchgrow.engine import FitnessError, evaluate
-from torchgrow.es import ESState
 from torchgrow.evaluator import Scorer
-from torchgrow.genome import GenomeSpec, Population
+from torchgrow.evolve.es import ESState
+from torchgrow.evolve.genome import GenomeSpec, Population
 from torchgrow.growth.records import GrowthState, ModuleProgress, ModuleRecord
-from torchgrow.plan import GrowthPlan
-from torchgrow.settings import Stage
 
 FITNESS_RTOL = 1e-5
 """Relative tolerance of ``at_maximum``: fitness is summed in float32, maxima are exact."""

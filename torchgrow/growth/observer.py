@@ -28,10 +28,10 @@ from typing import TYPE_CHECKING, Any
 import torch
 
 if TYPE_CHECKING:
-    from torchgrow.config import Stage
-    from torchgrow.es import ESState
+    from torchgrow.config.validation import Stage
+    from torchgrow.evolve.es import ESState
     from torchgrow.growth.records import GrowthState, ModuleRecord
-    from torchgrow.network import ModularNetwork
+    from torchgrow.network.modular import ModularNetwork
 
 
 class GrowthObserver:

@@ -20,8 +20,8 @@ from torchgrow.bodies.base import Body, Part
 from torchgrow.bodies.integration import IntegrationBody
 from torchgrow.bodies.registry import register_body
 from torchgrow.engine import network_candidates, run_network, simulate_network
-from torchgrow.io import load_network, network_from_dict, network_to_dict
-from torchgrow.network import ModularNetwork
+from torchgrow.network.file import load_network, network_from_dict, network_to_dict
+from torchgrow.network.modular import ModularNetwork
 
 
 def as_part(network: ModularNetwork) -> Part:

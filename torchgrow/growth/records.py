@@ -4,7 +4,7 @@
 (the points of the thesis' fitness-vs-modules plots); ``ModuleProgress`` is the
 module being evolved, its ES state included; ``GrowthState`` is everything the
 loop knows between two generations.  ``to_dict``/``from_dict`` give the plain
-form ``torchgrow.checkpoint`` saves with ``torch.save`` (tensors and builtins
+form ``torchgrow.run.checkpoint`` saves with ``torch.save`` (tensors and builtins
 only, so it loads with ``weights_only=True``).
 """
 
@@ -13,10 +13,10 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
-from torchgrow.es import ESState
-from torchgrow.genome import Population
-from torchgrow.io import network_from_dict, network_to_dict
-from torchgrow.network import ModularNetwork
+from torchgrow.evolve.es import ESState
+from torchgrow.evolve.genome import Population
+from torchgrow.network.file import network_from_dict, network_to_dict
+from torchgrow.network.modular import ModularNetwork
 
 
 @dataclass

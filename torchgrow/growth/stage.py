@@ -11,13 +11,13 @@ starting network (7.4).
 from __future__ import annotations
 
 from torchgrow.bodies.base import Body
+from torchgrow.config.settings import Settings, Stage
 from torchgrow.engine import simulate_network
 from torchgrow.growth.module import at_maximum
 from torchgrow.growth.parts import bind_parts
 from torchgrow.growth.records import GrowthState, StageRecord
-from torchgrow.io import load_network, network_from_dict, network_to_dict
-from torchgrow.network import ModularNetwork
-from torchgrow.settings import Settings, Stage
+from torchgrow.network.file import load_network, network_from_dict, network_to_dict
+from torchgrow.network.modular import ModularNetwork
 
 
 def module_body(state: GrowthState, stage: Stage) -> Body:

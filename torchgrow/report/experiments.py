@@ -12,12 +12,12 @@ import shutil
 from pathlib import Path
 
 from torchgrow.growth import at_maximum
-from torchgrow.physics_report import run_table
 from torchgrow.report.claims import claim
 from torchgrow.report.gaits import gait_section
 from torchgrow.report.legs import stage_legs
 from torchgrow.report.modules import module_table, span
 from torchgrow.report.notes import es_line, placement_line
+from torchgrow.report.physics import run_table
 from torchgrow.report.strides import stride_lines
 
 
@@ -55,7 +55,7 @@ def experiment_section(name: str, runs: list[dict], img_dir: Path, doc_dir: Path
 
     The heading and the ``Thesis:`` line are the claims table's (``Claim.where``,
     ``Claim.text``).  A physics experiment (no known maximum: metres, not a share
-    of one) gets the physics table of ``torchgrow.physics_report``, every seed a row.
+    of one) gets the physics table of ``torchgrow.report.physics``, every seed a row.
     """
     if runs[0]["max_fitness"] is None:
         return run_table(name, [{**r, "run_dir": str(r["_dir"])} for r in runs])

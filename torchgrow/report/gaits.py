@@ -22,7 +22,7 @@ def gait_rows(run_dir: Path) -> list[tuple[str, dict[str, float]]]:
     from torchgrow.bodies.dual import DualGaitBody
     from torchgrow.bodies.integration import IntegrationBody
     from torchgrow.engine import simulate_network
-    from torchgrow.io import network_from_dict
+    from torchgrow.network.file import network_from_dict
 
     data = json.loads(path.read_text())
     info = data.get("body") or {}

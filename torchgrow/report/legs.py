@@ -18,11 +18,11 @@ def stage_legs(name: str, run: dict, img_dir: Path, doc_dir: Path) -> list[str]:
     """
     from omegaconf import OmegaConf
 
-    from torchgrow.config import validate
+    from torchgrow.config.validation import validate
     from torchgrow.engine import simulate_network
     from torchgrow.figures import body_legs_figure
-    from torchgrow.io import load_network
-    from torchgrow.network import ModularNetwork
+    from torchgrow.network.file import load_network
+    from torchgrow.network.modular import ModularNetwork
 
     cfg_path, net_path = run["_dir"] / ".hydra" / "config.yaml", run["_dir"] / "network.json"
     records = run.get("stages") or []

@@ -13,9 +13,9 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from torchgrow.physics_report import BLOCKS, physics_block, replace_block
 from torchgrow.report.baselines import baselines_section
 from torchgrow.report.experiments import experiment_section, load_runs
+from torchgrow.report.physics import BLOCKS, physics_block, replace_block
 from torchgrow.report.speed import bench_section
 
 

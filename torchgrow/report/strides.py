@@ -1,6 +1,6 @@
 """Stride or shuffle on the results page: how many seeds of a legged experiment stride, and the median gait (6.2).
 
-A run's gait is its summary's ``gait`` entry (``Body.report``, ``torchgrow/bodies/gait.py``)
+A run's gait is its summary's ``gait`` entry (``Body.report``, ``torchgrow/bodies/legged/gait.py``)
 or, for a summary written before there was one, recomputed from its network file.
 """
 
@@ -24,7 +24,7 @@ def run_gait(run: dict) -> tuple[dict | None, bool]:
         return None, False
     from torchgrow.bodies import is_body, make_body
     from torchgrow.engine import simulate_network
-    from torchgrow.io import load_network
+    from torchgrow.network.file import load_network
 
     network, data = load_network(path)
     info = data.get("body") or {}
@@ -37,7 +37,7 @@ def run_gait(run: dict) -> tuple[dict | None, bool]:
 
 
 def stride_lines(runs: list[dict], median_run: dict) -> list[str]:
-    """Stride or shuffle (``torchgrow.bodies.gait``): how many seeds stride, the mean strokes, the median run's gait.
+    """Stride or shuffle (``bodies.legged.gait``): how many seeds stride, the mean strokes, the median run's gait.
 
     Only for runs whose gait reports say it (``word``); empty otherwise.
     """

@@ -1,7 +1,7 @@
 """``body=mujoco_quadruped|mujoco_biped``: the physics bodies' settings, their defaults and checks (5.4, 7.3).
 
 One place: the Hydra schema of the physics bodies is derived from ``PhysicsParams``
-(``torchgrow.schema``), their YAML files (``conf/body/mujoco_*.yaml``) set only
+(``torchgrow.config.schema``), their YAML files (``conf/body/mujoco_*.yaml``) set only
 what differs from it, and the bodies are built from it (``PhysicsLegged``).  Which
 ``dof`` a body takes is the body's own (the mudskipper has one).
 """

@@ -1,0 +1,317 @@
+"""Legged bodies: legs, actuator model and gait, all data (thesis 5.4, 5.5, 6.2, 6.3, 7.3, C).
+
+A legged body is its legs (names), its actuator model and its gait: groups of
+legs that move in phase, the groups in anti-phase (biped walk {L},{R}; biped jump
+{L,R}; quadruped trot {FL,RR},{FR,RL}; pronk {FL,FR,RL,RR}).  A new leg count or
+gait is a config entry; the known ones and the config's checks are
+``config.py``.
+
+Actuators (5.4).  Each leg's hip (the first, active joint) has positions 0 (fully
+forward) to N (fully back) and moves one position a step: back when its output
+fires (output 1, Fig. 5-9), forward otherwise, stopping at the ends.  The foot
+can push on the ground only inside the contact range:
+
+* ``actuator: 50`` (Fig. 5-8): N = 50, contact 10-40, one passive knee;
+* ``actuator: 180, range: 1`` (Figs. 5-10, 5-11): N = 180, contact 45-135;
+* ``actuator: 180, range: 2`` (Fig. 5-11, 7.3): N = 180, contact 63-117.
+
+``dof: 1`` is one active and one passive DOF per leg (the knee folds on the
+forward swing, so the foot never drags).  ``dof: 2`` adds an active second joint
+per leg (5.4, 7.3) that lifts the foot.  ``lift_pulse`` says which pulse lifts
+it: ``1`` (the biped of 7.3: "a +1 pulse to lift the joint off the ground and a
+zero pulse to rest the joint on the ground"), so the foot is up on a step its
+output fires and down otherwise; or ``0`` (the quadruped of 7.3: "a +1 pulse to
+rest the joint on the ground and a zero pulse to lift the joint off the
+ground"), so the foot is down on a step its output fires.  Then a power stroke needs the
+foot down, and a leg that swings forward with its foot on the ground inside the
+contact range drags the body back one position (the knee no longer folds).
+Actuator outputs are ordered: the hips of the legs in order, then (2 DOF)
+their lift joints.  All legs start fully forward (position 0), feet down.
+
+Fitness: distance moved under the gait's phase constraint (5.4: "the robot was
+only allowed to move when the legs were moving in opposite directions"; the
+distance "clocks up the steps taken as the leg moves backwards" on the ground).
+Per step, a leg *strokes* when it fires with its stroke p -> p + 1 inside the
+contact range (lo <= p, p + 1 <= hi) and, with 2 DOF, its foot down.  Each
+stroke counts with the share of the leg's phase relations that hold: every
+other leg of its group must also push back (really moving, foot down) and every
+leg of the other groups must swing forward (really moving: not resting at the
+fully forward stop).  With 2 DOF every dragging foot (above) subtracts one.  The
+step's distance is that sum divided by the legs per group, so a whole group
+pushing in phase while the rest swing forward with their feet up moves the body
+one position, and a step scores at most 1.  Each lift joint thus earns its own
+credit: a foot down for its leg's strokes, up on its leg's swings.  For the
+1-DOF biped walk this is exactly: one leg strokes in the band while the other
+really moves forward.  A leg parked at the forward stop
+is not moving: without that, one parked leg lets the other score alone, a
+degenerate one-legged optimum in which growth stalls.  The rule, like the
+thesis', scores a short shuffle inside the band as well as a full stride.
+
+Stride rules (``knee_reset``, ``swing``; ``torchgrow/bodies/legged/stride.py``): the
+thesis' knee-lock reset of 6.2 and 2-DOF swing of 5.4 count a stroke only while
+its leg is armed, after a full swing forward, so a shuffle no longer scores.
+``sensors: [hip]`` closes the loop (``episode.py``): the network hears
+its hip positions.  ``report`` gives the gait metrics of ``gait.py``.
+
+Theoretical maximum (``max_fitness``): exact dynamic programming over the hip
+positions of the gait's groups (legs of a group moving together, the lift joints
+set as each step needs); tests check it against brute-force enumeration over
+all legs and all commands.  Anti-phase gaits reach it with ``steps - lo - 1``
+strokes after walking into the band (biped walk 454 in range 1, 436 in range 2,
+489 on the 50-position actuator); a quadruped trot earns 2/3 more on the step
+that splits its pairs into anti-phase (each leg's partner relation holds while
+all four push): 454 2/3.  Single-group gaits (jump, pronk) must recover after
+every stroke: 272.  Gaits of more than two groups, or of unequal groups, need
+``max_fitness`` given in the config.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import torch
+
+from torchgrow.bodies.base import Body, Rollout
+from torchgrow.bodies.legged.config import (
+    ACTUATORS,
+    GAITS,
+    LEGS,
+    Actuator,
+    actuator_model,
+    check_max_fitness,
+    gait_groups,
+    leg_names,
+    sensor_names,
+)
+from torchgrow.bodies.legged.episode import LeggedEpisode
+from torchgrow.bodies.legged.gait import gait_metrics
+from torchgrow.bodies.legged.stride import StrideRule, gait_max_fitness, stride_rule
+
+
+def walk_max_fitness(positions: int, lo: int, hi: int, steps: int) -> int:
+    """Exact maximum of the biped walk, two one-leg groups (5.4); see ``gait_max_fitness``."""
+    return int(gait_max_fitness(positions, lo, hi, steps, 2))
+
+
+def _count(flags: list[torch.Tensor]) -> torch.Tensor:
+    """How many of ``flags`` (bool or uint8 tensors of one shape) are set, as uint8."""
+    total = flags[0].view(torch.uint8) if flags[0].dtype == torch.bool else flags[0]
+    for f in flags[1:]:
+        total = total + (f.view(torch.uint8) if f.dtype == torch.bool else f)
+    return total
+
+
+class LeggedBody(Body):
+    """Legs, actuator model and gait as data (thesis 5.4, 5.5, 6.3, 7.3)."""
+
+    name = "legged"
+
+    def __init__(
+        self,
+        *,
+        legs: list[str] | tuple[str, ...] | int = 2,
+        gait: str | list[list[str]] = "walk",
+        actuator: int = 180,
+        range: int = 1,  # noqa: A002 -- the thesis' word (5.4: range 1, range 2)
+        dof: int = 1,
+        steps: int = 500,
+        max_fitness: float | None = None,
+        lift_pulse: int = 1,
+        knee_reset: int | None = None,
+        forced_reset: bool = False,
+        swing: str = "off",
+        sensors: list[str] | tuple[str, ...] = (),
+    ) -> None:
+        """The body of ``legs``, ``gait`` and actuator model, its config checked (``legged_config``)."""
+        self.legs = leg_names(legs)
+        self.gait_name, self.groups = gait_groups(gait, self.legs)
+        model = actuator_model(actuator, range, dof, steps, lift_pulse)
+        self.lift_pulse = int(lift_pulse)
+        self.actuator = model
+        stride_rule(self.actuator.contact[0], dof, knee_reset, swing, forced_reset)
+        self.knee_reset, self.swing, self.forced_reset = knee_reset, swing, bool(forced_reset)
+        self.sensors = sensor_names(sensors)
+        self.actuator_name, self.range, self.dof, self.steps = actuator, range, dof, steps
+        self.n_actuators = len(self.legs) * dof
+        self.n_sensors = len(self.legs) * len(self.sensors)
+        self.stepwise = bool(self.sensors)  # closed loop: the network hears its hips (legged_episode)
+        self._index_groups()
+        check_max_fitness(max_fitness, self.gait_name, self.groups)
+        self._max = max_fitness
+
+    def _index_groups(self) -> None:
+        """Each leg's group, each group's legs, and the counts the distance is divided by (5.4)."""
+        n = len(self.legs)
+        group_of = {leg: k for k, g in enumerate(self.groups) for leg in g}
+        self._group_index = [group_of[leg] for leg in self.legs]
+        self._members = [
+            [i for i, leg in enumerate(self.legs) if group_of[leg] == k] for k, _ in enumerate(self.groups)
+        ]
+        self._relations = max(n - 1, 1)
+        self._per_group = n / len(self.groups)
+
+    def rollout(self, fire: torch.Tensor) -> Rollout:
+        """Move the legs through the commands and score strokes under the gait (5.4, 6.3, 7.3)."""
+        steps, batch, _ = fire.shape
+        n = len(self.legs)
+        lo, hi = self.actuator.contact
+        top = self.actuator.positions
+        dtype = torch.float32
+        hips = fire[..., :n]
+        rule = self.rule
+        if rule is not None and rule.drive_from is not None:  # the modified actuator of Fig. 6-1 (6.2)
+            hips, pos = rule.drive_all(hips, top, dtype)
+        else:
+            move = hips.to(dtype).mul_(2).sub_(1)
+            pos = torch.zeros(steps + 1, batch, n, dtype=dtype, device=fire.device)
+            ps, ms = pos.unbind(0), move.unbind(0)
+            for k in range(steps):
+                torch.add(ps[k], ms[k], out=ps[k + 1]).clamp_(0, top)
+        before = pos[:-1].permute(2, 0, 1)  # (legs, T, P): per-leg slices for the scoring below
+        legs = hips.permute(2, 0, 1)
+        lifts = fire[..., n : 2 * n].permute(2, 0, 1) if self.dof == 2 else None
+        downs = None if lifts is None else (~lifts if self.lift_pulse == 1 else lifts)
+        if self.rule is not None:  # knee-lock reset (6.2) or 2-DOF swing (5.4): strokes count while armed
+            keep = legs if downs is None or not self.rule.keep_down else legs | downs
+            armed = self.rule.armed(pos[:-1], pos[1:], keep.permute(1, 2, 0)).permute(2, 0, 1)
+        pushes, swings, strokes, drags = [], [], [], []
+        for i in range(n):  # a few legs, outside the time loop: whole (T, P) tensors each
+            back, at = legs[i], before[i]
+            push, swing = back & (at < top), ~back & (at > 0)
+            stroke = back & (at >= lo) & (at <= hi - 1)
+            if self.rule is not None:
+                stroke = stroke & armed[i]
+            if downs is not None:
+                down = downs[i]
+                push, stroke = push & down, stroke & down
+                drags.append(~back & down & (at >= lo + 1) & (at <= hi))  # foot on the ground, swung forward
+            pushes.append(push)
+            swings.append(swing)
+            strokes.append(stroke)
+        u8 = torch.uint8  # counts of legs: bools viewed as bytes, summed exactly, no float passes
+        if n == 1:
+            credit = strokes[0].view(u8).sum(0)
+        else:
+            group_push = [
+                _count([pushes[i] for i in members]) if len(members) > 1 else None for members in self._members
+            ]
+            group_swing = [_count([swings[i] for i in members]) for members in self._members]
+            all_swing = _count(group_swing)
+            credit = 0
+            for i in range(n):
+                g = self._group_index[i]
+                holds = all_swing - group_swing[g]
+                if group_push[g] is not None:
+                    holds = holds + (group_push[g] - pushes[i].view(u8))
+                credit = credit + (strokes[i].view(u8) * holds).sum(0)
+        distance = credit.to(dtype) / self._relations
+        for drag in drags:
+            distance = distance - drag.view(u8).sum(0).to(dtype)
+        extras = {} if downs is None else {"down": downs.permute(2, 1, 0)}  # (P, T, legs): feet on the ground
+        return Rollout(distance / (self._per_group if n > 1 else 1), pos[1:], extras)
+
+    def start(self, batch: int, *, device: torch.device, dtype: torch.dtype) -> LeggedEpisode:
+        """A closed-loop episode of ``batch`` copies: the network hears the hip positions (``sensors: [hip]``)."""
+        if not self.stepwise:
+            return super().start(batch, device=device, dtype=dtype)
+        return LeggedEpisode(self, batch, device=device, dtype=dtype)
+
+    def report(self, positions: torch.Tensor, extras: dict[str, torch.Tensor]) -> dict[str, Any]:
+        """Stride or shuffle: strokes, mean stroke, duty factor, phase offset of one trace (5.4, 6.2)."""
+        down = extras["down"][0] if "down" in extras else None
+        lo_hi = self.actuator.contact
+        return gait_metrics(
+            positions[:, : len(self.legs)], legs=self.legs, groups=self.groups, contact=lo_hi, down=down
+        )
+
+    @property
+    def max_fitness(self) -> float:
+        """The theoretical maximum distance (exact, by dynamic programming over the groups)."""
+        if self._max is not None:
+            return float(self._max)
+        lo, hi = self.actuator.contact
+        sizes = tuple(len(g) for g in self.groups)
+        return gait_max_fitness(self.actuator.positions, lo, hi, self.steps, sizes, self.rule)
+
+    @property
+    def rule(self) -> StrideRule | None:
+        """The stride rule of ``knee_reset`` and ``swing`` (6.2, 5.4), or None for the thesis' rule of 5.4."""
+        return stride_rule(self.actuator.contact[0], self.dof, self.knee_reset, self.swing, self.forced_reset)
+
+    def _stride_settings(self) -> dict[str, Any]:
+        """The stride rule's settings as a file records them (``forced_reset`` only where on)."""
+        out: dict[str, Any] = {"knee_reset": self.knee_reset, "swing": self.swing}
+        if self.forced_reset:
+            out["forced_reset"] = True
+        return out
+
+    def leg_range(self) -> tuple[int, int]:
+        """The actuator's ground-contact band (5.4)."""
+        return self.actuator.contact
+
+    def full_range(self) -> int:
+        """The actuator's positions (5.4)."""
+        return self.actuator.positions
+
+    def describe(self) -> dict:
+        """Body description: legs, gait, actuator model."""
+        lo, hi = self.actuator.contact
+        out = {
+            **super().describe(),
+            "legs": list(self.legs),
+            "gait": self.gait_name,
+            "groups": [list(g) for g in self.groups],
+            "actuator": self.actuator_name,
+            "range": self.range,
+            "dof": self.dof,
+            "lift_pulse": self.lift_pulse,
+            "positions": self.actuator.positions,
+            "contact": [lo, hi],
+        }
+        if self.rule is not None:  # only where set: the thesis-rule bodies' files stay as they were
+            out.update(self._stride_settings())
+        if self.sensors:
+            out["sensors"] = list(self.sensors)
+        if self._max is not None:
+            out["max_fitness"] = self._max
+        return out
+
+    def settings(self) -> dict:
+        """The keyword arguments that rebuild this body (``make_body(name, **settings)``)."""
+        out = {
+            "legs": list(self.legs),
+            "gait": self.gait_name if self.gait_name != "custom" else [list(g) for g in self.groups],
+            "actuator": self.actuator_name,
+            "range": self.range,
+            "dof": self.dof,
+            "steps": self.steps,
+            "lift_pulse": self.lift_pulse,
+        }
+        if self.rule is not None:
+            out.update(self._stride_settings())
+        if self.sensors:
+            out["sensors"] = list(self.sensors)
+        if self._max is not None:
+            out["max_fitness"] = self._max
+        return out
+
+
+class Biped(LeggedBody):
+    """Two legs, walking gait unless told otherwise (thesis 5.4, 6.2)."""
+
+    name = "biped"
+
+    def __init__(self, *, legs: list[str] | int = 2, gait: str | list[list[str]] = "walk", **kw) -> None:
+        super().__init__(legs=legs, gait=gait, **kw)
+
+
+class Quadruped(LeggedBody):
+    """Four legs FL, FR, RL, RR, trot unless told otherwise (thesis 6.3, 7.3, C)."""
+
+    name = "quadruped"
+
+    def __init__(self, *, legs: list[str] | int = 4, gait: str | list[list[str]] = "trot", **kw) -> None:
+        super().__init__(legs=legs, gait=gait, **kw)
+
+
+__all__ = ["ACTUATORS", "GAITS", "LEGS", "Actuator", "Biped", "LeggedBody", "Quadruped", "walk_max_fitness"]

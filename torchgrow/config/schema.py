@@ -1,0 +1,193 @@
+"""Dataclass schemas of every config group, registered in Hydra's ConfigStore.
+
+Hydra merges each YAML option onto its schema, so an unknown key or a value of
+the wrong type fails at composition, before any work, with Hydra's message
+naming the key and the value.  Ranges and cross-field rules (alpha < 1, more
+children than zero, ...) are checked next by ``torchgrow.config.validation.validate``.
+The schemas live in the ConfigStore group ``schema/`` (``schema/body/legged``,
+``schema/body/vision``, ``schema/body/dual_gait``, ``schema/body/integration``;
+``schema/body/<name>`` derived from the params of each body registered with
+them: ``mujoco_quadruped``, ``mujoco_biped``, a user's own; ``schema/neuron/{sadm,mmm,mp}``,
+``schema/placement/placement``, ``schema/es/es``, ``schema/evaluator/evaluator``),
+so they do not show up as options of the groups they check; each YAML option
+names its schema in its defaults list (``- /schema/body/biped@_here_``), and
+``torchgrow_schema`` types the top level (``growth``, ``checkpoint``, ``seed``,
+``device``, ``quiet``, ``film``, ``resume``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, fields, is_dataclass, make_dataclass
+from typing import Any, List, Optional, get_args, get_origin, get_type_hints  # noqa: UP035 -- OmegaConf's generics
+
+from hydra.core.config_store import ConfigStore
+from omegaconf import MISSING
+
+from torchgrow.bodies.mujoco.terrain import TerrainPlan
+from torchgrow.bodies.registry import PARAMS, load_plugins
+from torchgrow.config.plans import CheckpointPlan, GrowthPlan
+from torchgrow.evaluator.plan import EvaluatorPlan
+from torchgrow.evolve.es import MuPlusLambda
+from torchgrow.network.neurons import NEURONS, NeuronModel
+
+
+@dataclass
+class LeggedSchema:
+    """``body=biped|quadruped|legged``: legs, gait, actuator model (5.4, 6.3, 7.3)."""
+
+    name: str = "biped"
+    legs: Any = 2
+    gait: Any = "walk"
+    actuator: int = 180
+    range: int = 1
+    dof: int = 1
+    steps: int = 500
+    max_fitness: Optional[float] = None  # noqa: UP045
+    lift_pulse: int = 1
+    knee_reset: Optional[int] = None  # noqa: UP045 -- null: off (the thesis' rule of 5.4)
+    forced_reset: bool = False
+    swing: str = "off"
+    sensors: List[str] = field(default_factory=list)  # noqa: UP006 -- [hip]: closed loop on the hip positions
+
+
+@dataclass
+class VisionSchema:
+    """``body=vision``: the pixel grid, its patterns and how they are presented (8.2)."""
+
+    name: str = "vision"
+    grid: int = 1
+    present: str = "gradual"
+    patterns: Optional[List[Any]] = None  # noqa: UP006, UP045 -- null: the built-in set of the grid
+
+
+@dataclass
+class DualGaitSchema:
+    """``body=dual_gait``: legs that walk or jump as a switch input says (7.5)."""
+
+    name: str = "dual_gait"
+    legs: Any = 2
+    gaits: List[str] = field(default_factory=lambda: ["walk", "jump"])  # noqa: UP006
+    actuator: int = 180
+    range: int = 1
+    dof: int = 1
+    steps: int = 500
+
+
+@dataclass
+class IntegrationSchema:
+    """``body=integration``: the vision network selects which gait network reaches the outputs (8.3)."""
+
+    name: str = "integration"
+    select: str = "vision"
+    gaits: List[str] = field(default_factory=lambda: ["walk", "jump"])  # noqa: UP006
+    select_patterns: List[str] = field(default_factory=lambda: ["walk", "retreat"])  # noqa: UP006
+    steps: int = 500
+    networks: Optional[Any] = None  # noqa: UP045 -- null: the networks of the stages named above
+
+
+def neuron_schema(model: NeuronModel) -> type:
+    """The schema of ``neuron=<model>``: its name and an initial range (a number or [low, high]) per parameter."""
+    params = [(p.name, Any, field(default_factory=lambda p=p: list(p.init))) for p in model.params]
+    return make_dataclass(f"{model.name.capitalize()}Schema", [("name", str, field(default=model.name)), *params])
+
+
+def _omegaconf_type(hint: Any) -> Any:
+    """A type OmegaConf accepts for ``hint`` (tuples become lists, ``X | None`` Optional)."""
+    args = [a for a in get_args(hint) if a is not Ellipsis]
+    if get_origin(hint) in (tuple, list):
+        return List[_omegaconf_type(args[0])]  # noqa: UP006
+    if type(None) in args:
+        return Optional[_omegaconf_type(next(a for a in args if a is not type(None)))]  # noqa: UP045
+    return hint
+
+
+def schema_of(cls: type, name: str, *, leading: tuple[tuple[str, type, Any], ...] = ()) -> type:
+    """A mutable schema dataclass with the fields, types and defaults of the frozen dataclass ``cls``.
+
+    ``leading``: fields (name, type, ``field(...)``) put before ``cls``' own, such as a body's ``name``.
+    """
+    hints = get_type_hints(cls)
+    out = list(leading)
+    for f in fields(cls):
+        if not f.metadata.get("config", True):  # a field the config does not set (see its docstring)
+            continue
+        if is_dataclass(hints[f.name]):  # a nested settings group: its own schema, its own defaults
+            nested = schema_of(hints[f.name], f"{hints[f.name].__name__}Schema")
+            out.append((f.name, nested, field(default_factory=nested)))
+            continue
+        default = f.default
+        if isinstance(default, (tuple, list)):
+            spec = field(default_factory=lambda d=default: list(d))
+        else:
+            spec = field(default=default)
+        out.append((f.name, _omegaconf_type(hints[f.name]), spec))
+    return make_dataclass(name, out)
+
+
+@dataclass
+class PlacementSchema:
+    """``placement=free|rear|front`` (6.4)."""
+
+    name: str = "free"
+
+
+TerrainSchema = schema_of(TerrainPlan, "TerrainSchema")  # ``body.terrain``: a physics body's ground (5.5)
+ESSchema = schema_of(MuPlusLambda, "ESSchema")  # ``es=default``: the (mu + lambda) ES (5.3)
+GrowthSchema = schema_of(GrowthPlan, "GrowthSchema")  # ``growth``: the module plan and stopping rules (5.6)
+CheckpointSchema = schema_of(CheckpointPlan, "CheckpointSchema")  # ``checkpoint``: when and how many
+EvaluatorSchema = schema_of(EvaluatorPlan, "EvaluatorSchema")  # ``evaluator=local|ray``: where a generation is scored
+
+
+@dataclass
+class TorchgrowSchema:
+    """The top level of ``conf/config.yaml``."""
+
+    body: Any = MISSING
+    neuron: Any = MISSING
+    placement: Any = MISSING
+    es: Any = MISSING
+    evaluator: Any = MISSING
+    growth: GrowthSchema = field(default_factory=GrowthSchema)
+    checkpoint: CheckpointSchema = field(default_factory=CheckpointSchema)
+    seed: int = 0
+    device: str = "cpu"
+    quiet: bool = False
+    film: bool = True
+    resume: Optional[str] = None  # noqa: UP045
+    stages: Optional[List[Any]] = None  # noqa: UP006, UP045 -- a deconstraint curriculum (see config/validation.py)
+
+
+def register() -> None:
+    """Store every schema in Hydra's ConfigStore (idempotent)."""
+    cs = ConfigStore.instance()
+    cs.store(name="torchgrow_schema", node=TorchgrowSchema)
+    cs.store(group="schema/body", name="legged", node=LeggedSchema)
+    cs.store(group="schema/body", name="vision", node=VisionSchema)
+    cs.store(group="schema/body", name="dual_gait", node=DualGaitSchema)
+    cs.store(group="schema/body", name="integration", node=IntegrationSchema)
+    for name, params in PARAMS.items():  # the bodies registered with a params dataclass (registry.py)
+        cs.store(group="schema/body", name=name, node=body_schema(name, params))
+    for model in NEURONS.values():
+        cs.store(group="schema/neuron", name=model.name, node=neuron_schema(model))
+    cs.store(group="schema/placement", name="placement", node=PlacementSchema)
+    cs.store(group="schema/es", name="es", node=ESSchema)
+    cs.store(group="schema/evaluator", name="evaluator", node=EvaluatorSchema)
+
+
+def body_schema(name: str, params: type) -> type:
+    """The schema of ``body=<name>`` for a body registered with ``params``: ``name`` and the params' fields."""
+    title = "".join(part.capitalize() for part in name.split("_"))
+    return schema_of(params, f"{title}BodySchema", leading=(("name", str, field(default=name)),))
+
+
+def register_bodies() -> None:
+    """``register``, the installed packages' bodies loaded first (``schema/body/<name>`` for each with params).
+
+    Run before a config is composed (``scripts/grow.py``, ``scripts/compare.py``): a body's YAML in the
+    user's own config directory names it, ``- /schema/body/<name>@_here_``.
+    """
+    load_plugins()
+    register()
+
+
+register()
