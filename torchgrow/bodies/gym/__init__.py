@@ -1,0 +1,1 @@
+"""Gymnasium's environments reproduced on torchgrow's batched physics (``torchgrow[gym]``): ``locomotion``."""
