@@ -15,6 +15,13 @@ from torchgrow.bodies.gym.locomotion import ENV_IDS, SPECS, BatchedLocomotion
 from torchgrow.bodies.gym.locomotion.specs import RENDERING
 
 
+@pytest.fixture(autouse=True)
+def _log_elsewhere(tmp_path, monkeypatch):
+    """Run in a temporary folder: MuJoCo writes its warnings (half_cheetah.xml's deprecated ``settotalmass``) to
+    ``MUJOCO_LOG.TXT`` in the working directory, which would otherwise be the checkout."""
+    monkeypatch.chdir(tmp_path)
+
+
 def _needs_physics() -> None:
     pytest.importorskip("gymnasium")
     pytest.importorskip("mujoco")

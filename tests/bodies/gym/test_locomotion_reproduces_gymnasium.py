@@ -80,6 +80,13 @@ OVERRIDES = {
 """Non-default v5 keywords for each env (Walker2d on the v4 model file, ``walker2d.xml``)."""
 
 
+@pytest.fixture(autouse=True)
+def _log_elsewhere(tmp_path, monkeypatch):
+    """Run in a temporary folder: MuJoCo writes its warnings (half_cheetah.xml's deprecated ``settotalmass``) to
+    ``MUJOCO_LOG.TXT`` in the working directory, which would otherwise be the checkout."""
+    monkeypatch.chdir(tmp_path)
+
+
 def _replay(env_id: str, steps: int, scale: float, **v5_kwargs) -> int:
     """Play ``steps`` steps in gymnasium and in the batch, asserting equality; the steps compared within episodes."""
     envs = [gymnasium.make(env_id, **v5_kwargs) for _ in SEEDS]

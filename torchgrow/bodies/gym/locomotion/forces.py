@@ -3,12 +3,13 @@
 gymnasium's ``MujocoEnv._step_mujoco_simulation`` (``gymnasium/envs/mujoco/mujoco_env.py``) runs
 ``mj_step(model, data, nstep=frame_skip)`` and then ``mj_rnePostConstraint(model, data)`` once, on the data
 as the last ``mj_step`` left it: with Ant's RK4 integrator, the contacts and their forces of the last
-Runge-Kutta stage.  ``mujoco.batch`` has no call for ``mj_rnePostConstraint``, and its ``cfrc_ext`` output
-is computed only when a sensor asks for it, inside ``mj_forward`` at the start of a substep: not the same
-data.  So the batch is persistent (one MjData per copy, kept as ``mj_step`` left it) and each copy's data is
-copied out (``Batch.get_data``) and ``mj_rnePostConstraint`` run on it, one copy after another in Python.
-Measured on this repo's 2-core machine for Ant at n=64: about 21 us a copy (1.3 ms a step, some 7% of the
-step's 19 ms of physics on 2 threads).
+Runge-Kutta stage.  ``mujoco.batch`` has no call for ``mj_rnePostConstraint``: its ``cfrc_ext`` output stays
+zero unless a sensor asks for it, and a sensor has it computed inside ``mj_forward`` at the start of a substep, from the
+state before the Runge-Kutta stages (checked: with an acceleration sensor added, Ant's ``cfrc_ext`` differs
+from gymnasium's on 44 of 100 steps under RK4, and on none under Euler).  So the batch is persistent (one
+MjData per copy, kept as ``mj_step`` left it), and each copy's data is copied out (``Batch.get_data``) and
+``mj_rnePostConstraint`` run on it, one copy after another in Python.  Measured for Ant at n=64 on this
+repo's 2-core machine under load: 21-28 us a copy, 1.3-1.8 ms a step, 7-8% of the step.
 """
 
 from __future__ import annotations
