@@ -35,7 +35,8 @@ class BatchedLocomotion:
 
     ``threads`` is the batch's thread count (default: every CPU, at most ``n``); ``v5_kwargs`` are the v5
     constructor's keywords (``forward_reward_weight``, ``ctrl_cost_weight``, ``reset_noise_scale``, ...) with its
-    defaults (``specs.py``).  An unknown id or keyword is a ValueError naming it and the accepted ones.
+    defaults (``specs.py``).  An unknown id or keyword is a ValueError naming it and the accepted ones.  Until
+    ``reset`` or ``set_state``, every copy stands at the model's ``qpos0`` at rest.
     """
 
     def __init__(self, env_id: str, n: int, *, threads: int | None = None, **v5_kwargs: Any) -> None:
@@ -89,8 +90,8 @@ class BatchedLocomotion:
 
         Copy after copy, each draws ``uniform(-scale, scale, size=nq)`` for qpos and then, for qvel,
         ``scale * standard_normal(nv)`` (HalfCheetah, Ant) or ``uniform(-scale, scale, size=nv)`` (the others),
-        in gymnasium's order: copy 0 of a generator seeded as ``env.reset(seed=s)`` seeds its own
-        (``np.random.default_rng(s)``) starts where gymnasium's env does.
+        in gymnasium's order: with ``np.random.default_rng(s)``, copy i starts where gymnasium's env starts at
+        its (i+1)-th reset after ``env.reset(seed=s)``.
         """
         if not isinstance(rng, np.random.Generator):
             raise TypeError(f"rng must be a numpy.random.Generator (no global state is drawn from), got {rng!r}")
