@@ -1,38 +1,14 @@
 """Baselines side by side: growth against what one would use instead, on the same bodies (thesis 6.5).
 
-The thesis' claim (6.5) is that growth masters a gait in far fewer generations
-than evolving a whole fixed network (biped walk under 100 generations against
-McMinn's 1000; quadruped trot 104 against 1500).  The registry ``METHODS``
-names the peers; each runs on a ``Task`` for a seed and an evaluation budget
-and returns a ``BaselineResult``:
-
-* ``grow``: torchgrow with the task's experiment config (``grow.py``);
-* ``fixed_es``: the thesis' ES on a fixed network of the grown network's
-  planned size, all parameters at once (``fixed_es.py``);
-* ``fixed_es_2n``: the same on 2 x legs neurons (Golubitsky's and McMinn's
-  2n, 6.5);
-* ``cmaes``: CMA-ES on the real genes of the ``fixed_es`` network, every
-  connection on (``cmaes.py``);
-* ``neat``: NEAT (neat-python) with recurrent networks of its own sigmoid
-  nodes, run through an adapter on the same batched engine (``neat_adapter.py``);
-* ``neat_sadm``: the same NEAT search with SADM neurons as nodes (``neat_units.py``);
-* ``cpg``: the peer from outside the thesis, the standard baseline of legged
-  robotics: an open-loop CPG (one shared period and waveform from sine to
-  square; per leg a phase, centre and amplitude) searched by IPOP-CMA-ES,
-  driving the same pulse actuator (``cpg.py``); legged bodies only.
-
-A method that cannot run on a task says why (``Method.unsupported``), before
-anything runs.  Every method scores through the batched engine's ``simulate``
-(closed loop on a ``stepwise`` physics body, its sensors included) except
-``cpg``, which plays its commands open loop through ``body.rollout``.
-
-On rough ground (``mujoco_trot_rough``: growth's flat stage, then its rough
-stage; the peers on the rough body alone) every method trains on terrains
-drawn per generation from a generator seeded with the run's seed, the budget
-counts episodes, and every final controller is scored on the held-out terrains
-(``ground.py``, ``controller.py``).
-
+The registry ``METHODS`` names the peers: ``grow`` (``grow.py``), ``fixed_es`` and
+``fixed_es_2n`` (``fixed_es.py``), ``cmaes`` (``cmaes.py``), ``neat`` and ``neat_sadm``
+(``neat_adapter.py``, ``neat_units.py``) and the open-loop ``cpg`` (``cpg.py``).  Each runs
+on a ``Task`` (``task.py``) for a seed and an evaluation budget and returns a
+``BaselineResult`` (``result.py``); ``Method.unsupported`` says, before anything runs,
+why a method cannot run a task.  Rough ground: ``ground.py``, ``controller.py``.
 The peers ``cma`` and ``neat-python`` are the optional extra ``baselines``.
+
+The methods, the budget rule and rough ground: docs/baselines.md.
 """
 
 from __future__ import annotations

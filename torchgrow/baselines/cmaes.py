@@ -1,38 +1,13 @@
 """``cmaes``: CMA-ES (the ``cma`` package) on the fixed network's real genes (thesis 5.2, 6.5).
 
-The same fixed, fully recurrent network as ``fixed_es`` (``fixed_spec``) and the
-same neuron model, but evolved by CMA-ES instead of the thesis' ES:
+The same fixed, fully recurrent network as ``fixed_es`` (``fixed_spec``) and the same
+neuron model, evolved by CMA-ES instead of the thesis' ES: every neuron parameter and
+every weight, every permitted connection on.  Genes are searched in normalised
+coordinates ``z`` within cma's ``bounds``; each generation is one batch (ask ->
+``simulate`` -> tell the negated fitness), ``popsize`` 100, restarts when cma's own
+criteria stop it.  On rough ground each generation is scored on ``Draws``.
 
-* **Genes.** CMA-ES searches the real genes only: every neuron parameter (SADM:
-  threshold T, feedback P, leak alpha) and every weight.  **Connection status:
-  every permitted connection is on** (McMinn's CPGs were fully connected, 6.5);
-  CMA-ES can still silence a connection by driving its weight towards 0.
-* **Scaling and bounds.** Each gene is searched in a normalised coordinate
-  ``z``: gene = mid + half * z, where mid and half are the centre and half-width
-  of the gene's initial range (the range ``GenomeSpec.sample`` draws from), so
-  ``z`` in [-1, 1] spans the initial range of every gene alike.  The gene's hard
-  bounds (e.g. T in [-10, 10], weights in [-10, 10], alpha in [0, 1)) are given
-  to ``cma`` as its ``bounds`` option in z units: cma's ``BoundTransform`` maps
-  every candidate it hands out smoothly into the box (no flat plateaus from
-  clipping); ``GenomeSpec.clamp`` then only guards alpha's open upper bound.
-* **Batches.** Each CMA generation is one batch: ``ask`` -> every candidate
-  simulated together by the batched engine -> ``tell`` (cma minimises, so it is
-  told the negated fitness).  ``popsize`` defaults to 100 rather than cma's
-  4 + 3 ln(genes) (16 for the 7-neuron biped network, 23 for the 23-neuron
-  quadruped): large populations are the usual remedy on multimodal landscapes
-  (IPOP-CMA-ES) and fill a batch of the engine, whose cost per generation is
-  mostly the fixed time loop.
-* **Restarts.** When cma's own termination criteria stop a run (flat or stalled
-  fitness) before the budget is spent, CMA-ES restarts from a new random point
-  with the same population size and step size.
-* **Seeding.** Every start point and every cma ``seed`` option is drawn from a
-  ``numpy`` Generator seeded with the run's seed (cma reads seed 0 as "seed from
-  the clock", so seeds are drawn >= 1).  cma draws from numpy's global
-  generator; its state is saved and restored around the run.
-* **Rough ground** (5.5).  Each generation is scored on terrains drawn from a
-  torch generator seeded with the run's seed (``Draws``); the final controller,
-  the best candidate seen (on its generation's terrains), is scored on the
-  held-out terrains.
+Genes, scaling, bounds, restarts and seeding: docs/baselines.md, The methods.
 """
 
 from __future__ import annotations

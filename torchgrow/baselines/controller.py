@@ -1,17 +1,12 @@
 """A method's final controller, kept to be scored again on its body: its held-out terrains (thesis 5.5, 6.5).
 
-On rough ground every method's final controller is scored on the body itself,
-whose terrains are the held-out ones (``torchgrow.baselines.ground``).  The
-controller comes back with the result (``BaselineResult.controller``) so that
-its score can be checked by scoring it again:
+``Network`` is a network of the engine (growth's grown network, a fixed network's elite,
+CMA-ES' best genome, NEAT's best genome as its units), a batch of one candidate simulated
+closed loop (``engine.simulate``); ``OpenLoop`` is the CPG's commands, played by
+``body.rollout``.  ``score(body)`` is its fitness on each episode the body scores it on
+(each held-out terrain), in order; ``BaselineResult.controller`` holds it.
 
-* ``Network``: a network of the engine (growth's grown network, a fixed
-  network's elite, CMA-ES' best genome, NEAT's best genome as its units), a
-  batch of one candidate, simulated closed loop (``engine.simulate``);
-* ``OpenLoop``: the CPG's commands, played by ``body.rollout``.
-
-``score(body)`` is the controller's fitness on each episode the body scores it
-on (each held-out terrain), in order.
+Rough ground: docs/baselines.md, Rough ground.
 """
 
 from __future__ import annotations

@@ -1,77 +1,14 @@
 """``cpg``: an open-loop CPG as legged robotics builds it, searched by IPOP-CMA-ES, on the pulse actuator (thesis 6.5).
 
-The thesis measures growth against fixed networks evolved whole (6.5: McMinn's
-fully recurrent CPGs).  Every other peer in ``METHODS`` is a neural network;
-this one is the peer from outside the thesis, the standard baseline of legged
-robotics: one clock for the whole body, each leg a phase-shifted copy of one
-waveform around its own centre, open loop, its genes searched by CMA-ES.  It
-asks what growth buys over simply tuning a clock.
+The peer from outside the thesis, the standard baseline of legged robotics: one clock
+for the whole body (period ``T``, waveform sharpness ``beta``), each leg a phase-shifted
+copy of one waveform around its own centre (``phi_i``, ``c_i``, ``a_i``; a shared lift
+offset ``psi`` with 2 DOF), open loop.  It asks what growth buys over tuning a clock.
+``layout`` reads the body, ``follow`` runs the pulse actuator (5.4) chasing the targets,
+and ``body.rollout`` scores the commands.  Bounds: ``PERIOD_STEPS``, ``SHARPNESS``;
+a step-counting body's step counts as ``STEP_SECONDS``; CMA-ES starts at ``SIGMA0``.
 
-**Parameterisation.**  With t = step x ``body.seconds_per_step`` (seconds; a
-step-counting body has no clock, so a step there counts as ``STEP_SECONDS`` =
-0.01 s, the physics bodies' default), one shared period ``T`` and per leg i a
-phase ``phi_i``, the leg's angle is ``theta_i(t) = 2 pi t / T + phi_i`` and its
-hip target on the actuator's positions 0..N is
-
-    ``target_i(t) = clip(c_i + a_i w(theta_i(t)), 0, N)``,
-    ``w(theta) = tanh(beta sin theta) / tanh(beta)``,
-
-a waveform from a sine (``beta`` -> 0) to a square wave (``beta`` large), the
-same shape for every leg.  The genes and their bounds (N positions, the
-counter moving ``slew`` positions a step, ``dt`` seconds a step):
-
-* ``period`` T in ``PERIOD_STEPS`` x N / slew steps = [N / (2 slew), 4 N / slew]
-  x dt seconds, log-scaled: [0.25, 2] s for the 50-position hip at slew 1.
-  A full sweep of the range takes N / slew steps (0.5 s), so the shortest
-  period lets the counter swing a quarter of its range there and back, the
-  longest two full swings;
-* ``sharpness`` beta in ``SHARPNESS`` = [0.1, 30], log-scaled: 0.1 is a sine
-  within 0.2%, 30 a square wave whose edges take 1/30 of a radian;
-* per leg the phase ``phi_i`` in [0, 2 pi) (unbounded in z, taken mod a turn),
-  the centre ``c_i`` in [0, N] and the amplitude ``a_i`` in [0, N/2];
-* with 2 DOF (``n_actuators`` = 2 x legs) one more gene, the lift offset
-  ``psi`` in [0, 2 pi), shared by the legs: leg i is lifted while
-  ``cos(theta_i + psi) < 0``, a square wave of half duty tied to its hip's
-  phase.  ``psi = 0`` lifts a leg exactly while its target swings forward
-  (``w`` falling).  One offset, not one a leg: the swing-stance rule is the
-  same for every leg (each leg's phase already places its lift), and the lag
-  of the counter behind its target that the offset allows for depends on the
-  shared period, shape and slew.  The lift output fires on a lifted step with
-  ``lift_pulse`` 1, on a lowered one with 0.
-
-Vector layout (``genes``): ``[T, beta, phi_0..phi_{L-1}, c_0.., a_0.., (psi)]``,
-2 + 3 L genes (14 for a quadruped, 15 with lifts).  The family holds the tests'
-scripted diagonal trot exactly (``T`` = 0.5 s, square, diagonal pairs half a
-turn apart, the counter swinging in the front half [0, 25]).
-
-**The actuator.**  The CPG drives the thesis' pulse actuator (5.4), not the
-servo directly: each step a hip's output fires (the counter moves back
-``slew`` positions) when the counter is below the target, else it stays silent
-(the counter moves forward ``slew``); the counter starts at 0 and is clipped to
-0..N, exactly as the body moves it.  ``slew`` is read as
-``int(body.describe().get("slew", 1))``: a body that names no slew moves its
-counter one position a step.  ``follow`` simulates the counter for the whole
-population at once (a loop over the steps only), and ``body.rollout(fire)``
-scores the commands, open loop.  A body's sensors are not heard (the CPG is
-open loop by definition; a stepwise body still plays the commands through its
-episode).
-
-**Search.**  CMA-ES (the ``cma`` package) in normalised coordinates ``z``:
-period and sharpness map log-linearly, centre and amplitude linearly from
-[0, 1] (cma's ``bounds``, handled by its ``BoundTransform``); the phases and
-the lift offset are unbounded, z mod 1 of a turn.  The start point is uniform
-in [0, 1] per gene, the step size ``SIGMA0`` = 0.3.  Each CMA generation is one
-batch of the ``Recorder``.  When cma's own criteria stop a run (it converged
-or stalled) before the budget is spent it restarts from a new random point
-with twice the population (IPOP-CMA-ES, Auger and Hansen 2005), starting from
-cma's default population 4 + 3 ln(genes) (11 for a 1-DOF quadruped); the last
-restart takes what is left of the budget if the doubled population no longer
-fits.  **Seeding**: every start point and cma ``seed`` option is drawn from a
-``numpy`` Generator seeded with the run's seed (cma seeds are >= 1: it reads 0
-as "seed from the clock"); cma's use of numpy's global generator is saved and
-restored around the run.  **Rough ground** (5.5): each generation is scored on
-terrains drawn from a torch generator seeded with the run's seed (``Draws``),
-and the best CPG seen (on its generation's terrains) on the held-out terrains.
+Waveform, genes, bounds, actuator, search and seeding: docs/baselines.md, The methods.
 """
 
 from __future__ import annotations

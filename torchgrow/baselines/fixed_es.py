@@ -1,21 +1,13 @@
 """``fixed_es``: the thesis' own ES evolving a whole fixed network at once, McMinn-style (thesis 5.3, 6.5).
 
 The baseline the thesis argues against (6.5): a fixed, fully recurrent network
-(``fixed_spec``) whose neuron parameters, weights and connection status genes
-are all evolved together by the (mu + lambda) ES of 5.3 with the task's
-settings (thesis defaults: mu 100, lambda 600) and the task's neuron model
-(SADM in the gait tasks).  The ES, the gene layout and the batched evaluation
-are torchgrow's own: the fixed network is the first module of an empty
-network, so its generations are growth's own (``first_population``,
-``next_generation``); only the network is not grown.  The first population
-holds mu + lambda genomes, every later generation lambda children; the run
-stops when the next generation would exceed the budget or the maximum is
-reached.
+(``fixed_spec``) whose neuron parameters, weights and connection status genes all evolve
+together by the (mu + lambda) ES of 5.3 with the task's settings and neuron model.  The
+fixed network is the first module of an empty network, so its generations are growth's
+own (``first_population``, ``next_generation``), rough ground included; only the network
+is not grown.
 
-On rough ground (5.5) each generation is scored on terrains drawn from the
-ES' generator and the elite is scored again on them beside its children,
-exactly as in growth's rough stage (those rescorings count against the
-budget); the final elite is scored on the held-out terrains.
+The method, the budget rule and rough ground: docs/baselines.md.
 """
 
 from __future__ import annotations

@@ -1,23 +1,12 @@
 """The ground a comparison trains and scores on: one fixed environment, or drawn rough terrains and held-out ones (5.5).
 
-A body on rough ground (``body.terrain``, ``torchgrow/bodies/mujoco/terrain.py``)
-scores a generation on ``terrain.episodes`` terrains drawn from the run's
-generator (``Body.vary``), the same for every candidate; a candidate's fitness
-is its mean distance over them.  The body itself, un-varied, stands on the
-``terrain.holdout`` held-out terrains (seeds 2^31 + i), which no draw can give.
-On such a body (``task=mujoco_trot_rough``) the comparison:
+On a body whose terrains are drawn (``Body.vary``; ``task=mujoco_trot_rough``) every
+generation of every method is scored on a fresh draw (``Draws``), the budget counts
+episodes (``Ground.episodes``, ``Recorder``), and every final controller is scored on the
+un-varied body, its held-out terrains (``torchgrow.baselines.controller``).  Every other
+body draws nothing: one episode a candidate, and the final score is the training one.
 
-* scores every generation of every method on a fresh draw, as growth's rough
-  stage does (``Draws``; growth and the ES peers draw from the ES' generator,
-  CMA-ES, the CPG and NEAT from a torch generator of their own, seeded with the
-  run's seed);
-* counts the budget in **episodes**: a candidate scored on 4 terrains costs 4,
-  one on flat ground 1 (``Ground.episodes``, ``Recorder``);
-* scores every method's final controller on the held-out terrains: the
-  un-varied body (``torchgrow.baselines.controller``).
-
-Every other body draws nothing (``vary`` returns the body itself): one
-episode a candidate, and the final score is the training one.
+Draws, episodes and the held-out score: docs/baselines.md, Rough ground.
 """
 
 from __future__ import annotations

@@ -1,33 +1,14 @@
 """``grow``: torchgrow itself, the task's experiment config grown module by module (thesis 5.5, 5.6, 6.2, 6.3).
 
-``grow_network`` runs the task's validated settings unchanged (the thesis' ES,
-module plan and stopping rules; a curriculum's every stage, as
-``scripts/grow.py +experiment=NAME`` does); an observer records the best
-fitness after every generation against the evaluations spent.  Growth stops by
-its own rules (the plan ends, ``patience`` modules bring no gain, or the
-maximum is reached) or when the shared evaluation budget cannot hold its next
-generation: a module's next generation (checked after each generation, while
-the module has generations left and has not reached the maximum) or a new
-module's first mu + lambda genomes (checked when the module is announced,
-before any of it is evaluated).  With the default budget (the plan's own
-maximum, ``Task.plan_budget``) the budget never cuts growth short, unless the
-plan restarts stalled modules (``growth.restarts``): a restart's fresh
-population is not in the plan's budget, so growth then spends what the peers
-spend and no more (the MuJoCo trot).
+``grow_network`` runs the task's validated settings unchanged (a curriculum's every
+stage, as ``scripts/grow.py +experiment=NAME`` does); an observer records the best fitness
+after every generation against the evaluations spent.  Growth stops by its own rules or
+when the shared budget cannot hold its next generation.  On rough ground the budget counts
+episodes, the curve holds the last stage only, and the final network is scored on the
+held-out terrains.
 
-Neurons and connections are those of the grown network; a run cut by the budget
-in the middle of a module counts that module's neurons (and its best genome's
-connections) only if the module had already raised the best fitness.
-
-**Rough ground** (``Task.held_out``, ``mujoco_trot_rough``): the budget counts
-episodes, a flat-stage candidate 1, a rough-stage candidate (the elite rescored
-on each draw included) ``terrain.episodes``.  The curve holds the last stage's
-generations only, each the best mean over its drawn terrains: the flat stage's
-episodes are spent (``Recorder.spend``) but are on other ground.  The final
-network (a module cut by the budget frozen in as growth freezes one) is scored
-on the held-out terrains, hearing the body's every sensor (5.5: the frozen
-modules hear what they were grown with); its neurons and connections are the
-table's.
+When the budget cuts growth, what is counted, and rough ground: docs/baselines.md,
+The budget rule, Rough ground and The methods.
 """
 
 from __future__ import annotations
