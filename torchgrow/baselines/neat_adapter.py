@@ -1,40 +1,14 @@
 """``neat`` and ``neat_sadm``: NEAT (the ``neat-python`` package), recurrent, run on torchgrow's bodies (thesis 6.5).
 
-NEAT evolves topology and weights together, starting small and adding nodes
-and connections; it is the usual peer of growth methods.  neat-python breeds
-the genomes (``feed_forward = False``: recurrent networks); this adapter turns
-every generation's genomes into one batch of dense ``Candidates`` and scores
-them all in one batched ``simulate`` call on the task's body.
+NEAT evolves topology and weights together, starting small and adding nodes and
+connections; it is the usual peer of growth methods.  neat-python breeds the genomes
+(``feed_forward = False``: recurrent networks); this adapter turns every generation's
+genomes into one batch of dense ``Candidates`` scored in one batched ``simulate`` call.
+The genome gets one tonic input fixed at 1 and starts ``full_direct``; output nodes
+0 .. A-1 drive actuators 0 .. A-1.  Units: ``neat_units``; configuration: the bundled
+``neat.cfg``, filled in from the task and the unit kind.
 
-**Units** (``neat_units``): ``neat`` runs every node as neat-python's own
-recurrent sigmoid node, exactly as ``neat.nn.RecurrentNetwork`` does (checked
-by the tests); ``neat_sadm`` runs NEAT's search with SADM neurons (5.2) as
-nodes, to separate NEAT's algorithm from its neuron.
-
-**Inputs.**  The gait bodies have no sensors and the thesis' networks are
-self-oscillating (6.5), but a NEAT genome without inputs could never add its
-first connection (in neat-python a connection may not leave an output node).
-So the genome gets one *tonic* input fixed at 1 (McMinn's CPGs had one, 6.5)
-after the body's sensors, and starts ``full_direct``: the tonic input to every
-output and a self-connection on every output.
-
-**Outputs.**  NEAT's output nodes 0 .. A-1 drive actuators 0 .. A-1; an actuator
-fires (moves its leg back, 5.4) when its output is above 0.5, like every
-torchgrow output (the sigmoid node's output is in (0, 1), the SADM neuron's 0
-or 1).  Hidden nodes are numbered after the outputs.
-
-**Budget.**  neat-python's ``Population.run`` calls the fitness function once a
-generation; the adapter stops the run once the next generation would exceed
-the evaluation budget, and neat-python itself stops at its fitness threshold,
-the body's maximum (infinite for a body with no known maximum, a physics body:
-then only the budget stops it).  Configuration: the bundled ``neat.cfg`` (neat-python's
-usual recurrent settings), filled in from the task and the unit kind.
-**Seeding.** neat-python draws from Python's ``random`` module; the adapter seeds
-it with the run's seed just before ``neat.Population`` is made and restores the
-module's previous state afterwards.  **Rough ground** (5.5): each generation
-(every genome, the elites again) is scored on terrains drawn from a torch
-generator seeded with the run's seed (``Draws``), and the best genome seen (on
-its generation's terrains) on the held-out terrains.
+Inputs, outputs, budget, seeding and rough ground: docs/baselines.md, The methods.
 """
 
 from __future__ import annotations

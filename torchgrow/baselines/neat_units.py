@@ -1,22 +1,13 @@
 """The units a NEAT genome is run as: neat-python's own sigmoid node, or the thesis' SADM neuron (5.2, 6.5).
 
-``sigmoid`` (the ``neat`` baseline) is neat-python's recurrent node, exactly:
-``y(k) = sigmoid(5 (bias + response * sum_j w_j x_j(k)))`` with NEAT's sigmoid
-(``neat.activations.sigmoid_activation``, argument clamped to [-60, 60]); every
-source value is the previous step's, as in ``neat.nn.RecurrentNetwork``;
-nodes with no expressed incoming connection are never evaluated by
-neat-python and stay at 0, and so here (the ``live`` parameter).  The tests
-check it against ``neat.nn.RecurrentNetwork`` step by step.
+``sigmoid`` (the ``neat`` baseline) is neat-python's recurrent node exactly, as
+``neat.nn.RecurrentNetwork`` runs it (the tests check it step by step); nodes with no
+expressed incoming connection stay at 0 (the ``live`` parameter).  ``sadm`` (the
+``neat_sadm`` baseline) keeps NEAT's search but makes every node an SADM neuron (5.2).
+Both read the tonic input as a per-neuron constant and the sensors as the columns of
+``w_s``.  neat-python is imported only when a unit kind is built.
 
-``sadm`` (the ``neat_sadm`` baseline) keeps NEAT's search (topology, speciation,
-crossover by innovation number) but makes every node an SADM neuron (5.2) whose
-genes are its threshold T, feedback P and leak alpha, in SADM's initial ranges
-and bounds, with SADM's weight range; every node is evaluated every step, as
-in torchgrow.  It separates NEAT the algorithm from NEAT's neuron.
-
-Both read the tonic input (fixed at 1, input key -(S+1)) as a per-neuron
-constant added to the summed input, and the sensors (keys -1 .. -S) as the
-columns of ``w_s``.  neat-python is imported only when a unit kind is built.
+The node formula, genes and input keys: docs/baselines.md, The methods.
 """
 
 from __future__ import annotations

@@ -1,20 +1,12 @@
 """Tables of a comparison: one CSV row per run, curves, and a markdown summary per method (thesis 6.5).
 
-The summary gives, per method over its seeds, the median and range of the
-evaluations needed to reach 95% of the maximum fitness (a run that never
-reached it counts as "not reached", above every number, so the median is
-honest when some seeds fail), how many seeds reached it, the final best
-fitness, the network size and the wall time.
+The summary gives, per method over its seeds, the median and range of the evaluations to
+95% of the maximum fitness (a run that never reached it is "not reached", above every
+number), how many seeds reached it, the final best fitness, the network size and the
+wall time.  Without a known maximum the 95% columns are ``n/a`` and the methods are
+ranked by their median final best; on rough ground the final fitness is the held-out one.
 
-Without a known maximum (a physics body, ``max_fitness`` None) the 95% columns
-and the share of the maximum are not applicable: ``n/a`` in both the CSV and
-the markdown, never a number; the markdown then ranks the methods by their
-median final best fitness (metres forward for a physics body), best first.
-
-On rough ground (runs with a ``held_out`` score) the CSV has one more column,
-``held_out`` (the final controller's mean distance on the held-out terrains),
-and the markdown's final fitness is that held-out distance, ranked by its
-median, beside the best seen on the drawn training terrains.
+The outputs and their columns: docs/baselines.md, Running it, The budget rule and Rough ground.
 """
 
 from __future__ import annotations

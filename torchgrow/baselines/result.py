@@ -1,17 +1,14 @@
 """What every method of the comparison returns, and the evaluation budget it runs under (thesis 6.5).
 
-The thesis compares methods by the generations they need to master a gait
-(6.5: growth under 100 for the biped walk, McMinn's fixed network 1000).
-Generations of different algorithms hold different numbers of candidates, so
-the comparison counts *evaluations* (simulated candidates) instead: every
-method gets the same budget, evaluates whole batches, never exceeds it, and
-stops early at the body's maximum fitness.  On rough ground, where a candidate
-is scored on several drawn terrains, the budget counts *episodes* instead
-(candidates times the terrains each is scored on: ``Recorder(episodes=...)``),
-and the final controller is scored on the held-out terrains (``held_out``).
+Generations of different algorithms hold different numbers of candidates, so the
+comparison counts evaluations (simulated candidates): every method gets the same budget,
+evaluates whole batches, never exceeds it, and stops early at the body's maximum.  On
+rough ground the budget counts episodes (``Recorder(episodes=...)``) and the final
+controller is scored on the held-out terrains (``held_out``).  ``Recorder`` keeps the
+curve of (evaluations so far, best fitness so far) after every batch; ``BaselineResult``
+is the finished run.
 
-``Recorder`` keeps the curve of (evaluations so far, best fitness so far) after
-every batch; ``BaselineResult`` is the finished run.
+The budget rule: docs/baselines.md, The budget rule.
 """
 
 from __future__ import annotations

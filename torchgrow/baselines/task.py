@@ -1,47 +1,15 @@
 """The tasks the baselines are compared on: an experiment config and its body (thesis 6.2, 6.3, 6.5).
 
-A task is one of the experiment configs of ``conf/experiment/``, composed with
-Hydra exactly as ``scripts/grow.py +experiment=NAME`` composes it.  Growth runs
-the validated settings as they are; the fixed-topology baselines run on the
-same body (``settings.body``) with the same neuron model.
+A task is one of the experiment configs of ``conf/experiment/`` (``TASKS``), composed
+with Hydra exactly as ``scripts/grow.py +experiment=NAME`` composes it.  Growth runs the
+validated settings as they are; the peers run on the same body with the same neuron
+model.  Two numbers from the growth plan tie the methods together: ``grown_size`` (the
+listed modules' neurons: the fixed networks' size) and ``plan_budget`` (their evaluations,
+every module evolved for all its generations: every method's default budget).  A
+curriculum (``curriculum``) is grown whole, the peers train on its last stage
+(``settings``); ``held_out`` marks rough ground.
 
-Two numbers derived from the growth plan tie the methods together:
-
-* ``grown_size``: the neurons of the modules the plan lists (biped walk 2:2:3
-  = 7, quadruped trot 5:3:2:4:4:5 = 23, the thesis' final networks of 6.2 and
-  6.3; the MuJoCo trot 4:2:2:2 = 10); the size of ``fixed_es``' network.  Extra modules a plan allows past
-  its list (``max_modules``, for seeds that have not mastered the body yet) are
-  not counted: the fixed peers get the thesis' network;
-* ``plan_budget``: the evaluations of the listed modules, each evolved for all
-  its generations (mu + lambda, then lambda per generation): 92,100 for the
-  biped walk, 184,200 for the trot, 23,040 for the MuJoCo trot (mu 20,
-  lambda 140, 40 generations); the default evaluation budget of every
-  method.  Growth may run out of it before its extra modules (``max_modules``)
-  or, when its plan restarts stalled modules (``growth.restarts``), before its
-  listed ones: every method gets the same evaluations.
-
-``mujoco_trot`` is a physics body (``torchgrow.bodies.mujoco``): closed loop,
-fitness in metres forward, no known maximum (``max_fitness`` None), so its
-comparison ranks the methods by their final best fitness.
-
-**Curricula** (``mujoco_trot_rough``: the flat trot, then a rough stage grown
-on top of the frozen flat network, 5.5).  Growth runs the whole curriculum
-(``curriculum``), as ``scripts/grow.py +experiment=NAME`` does.  A fixed
-network cannot be deconstrained, so the peers are trained directly on the last
-stage alone (``settings``: its body, sensors, ES and neuron ranges), and
-``grown_size`` and ``plan_budget`` count the listed modules of every stage.
-
-**Rough ground** (``held_out``; ``torchgrow.baselines.ground``).  When the
-peers' body draws its training terrains (``Body.vary``), every method's
-generations are scored on fresh draws from a generator seeded with the run's
-seed, and its final controller on the body itself: the held-out terrains, which
-no draw can give.  The budget then counts **episodes simulated**, candidate
-evaluations times the terrains each is scored on (``Ground.episodes``): growth's
-flat-stage evaluations cost 1 each, its rough-stage ones (the elite rescored on
-every draw included) 4, like a peer's 4-terrain evaluations.  ``plan_budget``
-is every listed module of every stage evolved for all its generations in that
-unit: 4 x (160 + 40 x 140) x 1 + 2 x (160 + 30 x 160) x 4 = 62,720 episodes
-for ``mujoco_trot_rough``.
+The numbers per task, curricula and rough ground: docs/baselines.md, The budget rule.
 """
 
 from __future__ import annotations
