@@ -1,13 +1,12 @@
 """The tasks the baselines are compared on: an experiment config and its body (thesis 6.2, 6.3, 6.5).
 
 A task is one of the experiment configs of ``conf/experiment/`` (``TASKS``), composed
-with Hydra exactly as ``scripts/grow.py +experiment=NAME`` composes it.  Growth runs the
-validated settings as they are; the peers run on the same body with the same neuron
-model.  Two numbers from the growth plan tie the methods together: ``grown_size`` (the
-listed modules' neurons: the fixed networks' size) and ``plan_budget`` (their evaluations,
-every module evolved for all its generations: every method's default budget).  A
-curriculum (``curriculum``) is grown whole, the peers train on its last stage
-(``settings``); ``held_out`` marks rough ground.
+with Hydra exactly as ``scripts/grow.py +experiment=NAME`` composes it; the peers run on
+the same body with the same neuron model.  Two numbers from the growth plan tie the
+methods together: ``grown_size`` (the listed modules' neurons: the fixed networks' size)
+and ``plan_budget`` (their evaluations, every module evolved for all its generations:
+every method's default budget).  A curriculum (``curriculum``) is grown whole, the peers
+train on its last stage (``settings``); ``held_out`` marks rough ground.
 
 The numbers per task, curricula and rough ground: docs/baselines.md, The budget rule.
 """
