@@ -1,57 +1,14 @@
 """``torchgrow-compare`` / ``python scripts/compare.py task=biped_walk``: growth against its peers (thesis 6.5).
 
-Runs the methods of ``torchgrow.baselines.METHODS`` (growth, the fixed-topology
-ES on two network sizes, CMA-ES, NEAT; NEAT with SADM nodes and the open-loop
-sinusoidal CPG on request) on one task with the same evaluation budget and the
-same seeds, and writes into the output directory:
+Runs the methods of ``torchgrow.baselines.METHODS`` on one task with the same evaluation
+budget and the same seeds, and writes ``compare.csv``, ``compare_curves.csv``,
+``compare.md`` and ``compare.png`` into the output directory.  Settings are ``key=value``
+words: ``task`` (required), ``methods``, ``seeds``, ``budget``, ``out``, ``device``, ``jobs``
+and ``backend`` (runs at a time through joblib, ``torchgrow.cli.schedule``) and ``extend``
+(earlier comparisons' runs taken as they are); ``--quick`` is a smoke run.  An output
+directory already used is refused; bad input prints one line and exits with status 2.
 
-* ``compare.csv``: one row per method x seed (evaluations, best fitness,
-  evaluations to 95% of the maximum, neurons, connections, wall time); a task
-  with no known maximum (``mujoco_trot``, a physics body) has ``n/a`` for the
-  maximum, the share of it and the evaluations to 95%, and its markdown ranks
-  the methods by final best fitness (metres);
-* ``compare_curves.csv``: every run's best fitness after every batch;
-* ``compare.md``: per method the median and range over seeds;
-* ``compare.png``: best fitness against evaluations, median line and range band per method.
-
-Settings are ``key=value`` words:
-
-* ``task=NAME`` (required): ``biped_walk``, ``quadruped_trot``, ``vision_3x3``, ``mujoco_trot``, ... (``TASKS``);
-  ``mujoco_trot_rough`` is a curriculum: growth grows the flat trot and then
-  the rough stage on top of it, the peers train on the rough body alone, every
-  generation on terrains drawn from the run's seed, and every final controller
-  is scored on the 20 held-out terrains; its budget counts episodes
-  (``torchgrow.baselines.ground``);
-* ``methods=a,b`` (default: grow, fixed_es, fixed_es_2n, cmaes, neat; ``all``
-  adds the supplementary ``neat_sadm`` and ``cpg``, leaving out a method the
-  task does not support: ``cpg`` needs legs); ``seeds=0,1,2`` or ``seeds=0-4``
-  (default 0-4);
-* ``budget=N`` evaluations per run, episodes on rough ground (default: what the modules the task's plan
-  lists may use, ``Task.plan_budget``: 92100 for the biped walk, 184200 for
-  the trot, 242800 for the vision task, 23040 for the MuJoCo trot, 62720
-  episodes for the rough trot);
-* ``out=DIR`` (default ``runs/compare/<task>``); ``device=cpu|cuda``;
-* ``jobs=N`` (default 1): run N method x seed runs at a time through joblib
-  (``torchgrow.cli.schedule``), each in a worker process with one torch thread;
-  ``backend=loky`` (default: this machine) or ``backend=ray`` (joblib's Ray
-  backend: the cluster ``RAY_ADDRESS`` names, or a local Ray).  The batched engine's tensors are small
-  (hundreds of candidates by tens of neurons), so two single-threaded runs on
-  two cores do about twice the work of one run on both.  Every run draws only
-  from its own seeded generators, so its numbers do not depend on ``jobs``
-  (the tests check it); its ``wall_s`` is its own time in its worker.  A
-  physics body's MuJoCo batch runs on one thread in each worker
-  (``body.threads=1``; its results are the same at any thread count).
-
-* ``extend=DIR[,DIR...]``: finished comparisons (each its ``compare.csv`` and
-  ``compare_curves.csv``) whose runs of this task, budget, methods and seeds
-  are taken as they are and not run again, so a comparison grows by methods or
-  seeds without rerunning the rest; the new directory gets every run, and its
-  ``compare.md`` names both commands' runs through this one's command line.
-
-``--quick`` is a smoke run (seeds 0 and 1, budget 2100) unless the words say
-otherwise.  A directory that already holds a ``compare.csv`` is refused: nothing
-is ever overwritten.  Bad input prints one line and exits with status 2 before
-any run starts.
+The settings, their defaults and the outputs: docs/baselines.md, Running it.
 """
 
 from __future__ import annotations

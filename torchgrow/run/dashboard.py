@@ -1,25 +1,14 @@
 """TensorBoard dashboard of a growth run: namespaced scalars, the config, the thesis' figures (thesis 6.2-6.5).
 
-Against the generation (the run's global generation counter):
-``fitness/best``, ``fitness/mean``, ``perf/evals_per_s``.
+``Dashboard`` is a growth observer: scalars against the generation (``fitness/*``,
+``perf/evals_per_s``) and against the module (``network/*``, ``module/*``, ``gait/*``
+where the body's report has them), one image per module (``legs/best``, drawn by the
+caller's ``snapshot``; ``figures/fitness_per_module``; ``network/graph``) and the
+``config`` text.  ``close(hparams, metrics)`` fills TensorBoard's hparams plugin in the
+run's own event file, so that the runs of a sweep compare in one HPARAMS view
+(``hparam_values``, ``key_hparams``).
 
-Against the module (its number, from 1):
-``fitness/module_best``, ``network/neurons``, ``network/connections``,
-``module/size``, ``module/generations``, ``module/evaluations``, ``module/wall_s``,
-``module/kept`` and ``perf/module_evals_per_s``; where the body's report of the
-best network (``Body.report``, given as ``gait``) has them, ``gait/mean_stroke``
-(its mean stroke length, stride or shuffle: ``torchgrow.bodies.legged.gait``) and
-``gait/duty_factor`` (the mean over the legs).
-
-Images, one per module: ``legs/best`` (the leg trace of the best network, drawn
-like Figs. 6-3 to 6-10; the caller draws it, it needs a simulation),
-``figures/fitness_per_module`` (best fitness against modules, Figs. 6-3 d, 6-10 d)
-and ``network/graph`` (the connection graph with modules coloured, Fig. 6-11).
-
-Text: ``config`` (the composed config as a table).  ``close(hparams, metrics)``
-fills TensorBoard's hparams plugin in the run's own event file, so that the
-runs of a multirun sweep (``tensorboard --logdir multirun/<date>``) compare in
-one HPARAMS view.
+Every tag and the calls: docs/dashboard.md, TensorBoard.
 """
 
 from __future__ import annotations
