@@ -1,26 +1,13 @@
 """Network files: a versioned, human-readable JSON format (thesis appendix E "Save Network").
 
-A file describes the whole network, neuron by neuron and connection by
-connection, so it can be read (and diffed) as text and loaded without
-unpickling anything::
+A file describes the whole network, neuron by neuron and connection by connection, so it
+can be read (and diffed) as text and loaded without unpickling anything: per module its
+``neurons``, the ``inputs`` the placement permitted into them and the ``drives`` into
+earlier neurons, each with its status gene ``on``.  Floats round-trip the float32 tensors
+exactly.  Loading validates the format tag, version, keys, ids, shapes and bounds, and
+raises ``NetworkFileError`` naming the file and what is wrong.
 
-    {"format": "torchgrow-network", "version": 1,
-     "neuron": "sadm", "n_sensors": 0, "outputs": [0, 1],
-     "placement": "free", "body": {...}, "meta": {...},
-     "modules": [{"id": 1, "start": 0, "size": 2, "n_sensors": 0,
-                  "neurons": [{"id": 0, "T": -1.2, "P": 0.4, "alpha": 0.7}, ...],
-                  "inputs":  [{"to": 0, "from": "n1", "weight": 0.31, "on": true}, ...],
-                  "drives":  [{"to": 0, "from": 2, "weight": -0.12, "on": false}, ...]}]}
-
-``inputs`` lists every connection the placement permitted into the module's
-neurons (``from`` is ``"sK"`` for sensor K or ``"nK"`` for neuron K), ``drives``
-every permitted connection from the module into an earlier neuron; ``on`` is the
-status gene.  Floats are written with enough digits to round-trip the float32
-tensors exactly, so a loaded network simulates to the same fitness.
-
-Loading validates the format tag and version, every key, id and shape, that
-values are finite and inside their parameter's bounds, and raises
-``NetworkFileError`` naming the file and what is wrong.
+The format and what its numbers mean: docs/network-format.md.
 """
 
 from __future__ import annotations

@@ -1,31 +1,14 @@
 """Neuron models of the thesis (sections 5.2 and 8.2) as pure batched step functions.
 
 Every model works on tensors whose leading dimensions are the batch (candidates,
-patterns, ...) and whose last dimension is the neuron.  A step takes the summed
-weighted input ``s`` of each neuron (sum_j W_ij X_j), the per-neuron parameters and
-the previous state, and returns the output and the new state.  The state is a
-tuple of tensors; the models hold no hidden simulation state.
+patterns, ...) and whose last dimension is the neuron.  A step takes the summed weighted
+input ``s`` of each neuron (sum_j W_ij X_j), the per-neuron parameters and the previous
+state (a tuple of tensors; the models hold no hidden simulation state), and returns the
+output and the new state.  The models: ``SADM`` (5.2, Fig. 5-5), ``MMM`` (5.2, Fig. 5-1)
+and ``MP`` (8.2, Fig. 8-7), registered in ``NEURONS`` (``get_neuron``).  An output fires
+when it is above ``FIRING_LEVEL``.
 
-SADM -- Spike Accumulation and Delta-Modulation (5.2, Fig. 5-5)::
-
-    U(k) = s(k) + alpha V(k-1)
-    Y(k) = G[U(k) - T]          G[z] = 1 for z > 0, else 0
-    V(k) = U(k) - P Y(k)
-
-MMM -- the pulse-width unit of MacLeod, Muthuraman and McMinn (5.2, Fig. 5-1)::
-
-    A_t = s_t + K A_{t-1}
-    t1 >= 1: when idle and A_t > theta the unit fires: O = +1 for floor(t1)
-             steps (the trigger step included), then O = -1 for floor(t2) steps
-             (refractory, it cannot fire again); idle, O = -1 ("no pulse").
-    t1 < 1:  a sigmoid unit, O = 1 / (1 + exp(-A_t)).
-
-MP -- the modified McCulloch-Pitts threshold unit (8.2, Fig. 8-7)::
-
-    O = +1 if sigmoid(s) > 0.5 else -1     (equivalently s > 0); only weights evolve.
-
-An output *fires* (drives an actuator backwards, 5.4) when it is above 0.5: the
-SADM output 1, the MMM and MP pulse +1, a sigmoid MMM unit above one half.
+The update rules and parameters: docs/network-format.md, How a network runs.
 """
 
 from __future__ import annotations
