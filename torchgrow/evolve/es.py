@@ -1,25 +1,14 @@
 """The (mu + lambda) evolution strategy of thesis 5.3, on explicit tensor state.
 
-Each generation the ``mu`` best genomes are the parents; ``lambda`` children are
-bred from two parents drawn at random from that elite: with probability
-``crossover_p`` by uniform crossover, otherwise as a copy of the first.  Every real
-gene of a child is mutated with probability ``mutation_p`` by adding Gaussian noise
-of standard deviation ``sigma`` and then clamped to its bounds; every status gene
-is flipped with probability ``status_flip_p``.  Parents and children compete for
-the next ``mu`` places (the "plus" selection).  The thesis does not say who wins
-a tie; ``ties`` does: ``elders`` (the default) keeps the older genome, so the elite
-never drifts; ``children`` lets a child that equals an elder take its place, so
-on a fitness plateau the elite drifts neutrally (the usual rule of the (1+1)-ES
-and of Cartesian GP) and the search is not stuck around the genomes that first
-reached the plateau.  Thesis defaults: 100 parents, 600 children (population
-700), crossover 0.85, mutation 0.25, sigma 0.05.
+The ``mu`` best genomes are the parents; ``lambda`` children are bred from two of them
+by uniform crossover (or copied), their real genes mutated by Gaussian noise and clamped
+to their bounds, their status genes flipped; parents and children compete for the next
+``mu`` places.  ``ties`` says who wins a tie (``elders``, the default, or ``children``).
+Neuron parameters and connections are two gene blocks of one genome, bred together.
 
-The thesis evolves neuron parameters and connections as two populations of
-chromosomes; we keep them as two gene blocks of one genome, bred together.
-
-API: ``init`` draws the first population (the all-connections-off genome first,
-so growth never loses fitness), ``tell`` selects, ``ask`` breeds.  Every random
-draw comes from the ``torch.Generator`` passed in.
+API: ``init`` draws the first population (the all-connections-off genome first, so
+growth never loses fitness), ``tell`` selects, ``ask`` breeds; every random draw comes
+from the ``torch.Generator`` passed in.  Rates, ties, defaults: docs/architecture.md.
 """
 
 from __future__ import annotations

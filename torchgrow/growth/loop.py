@@ -1,26 +1,14 @@
 """The growth loop: add a module, evolve it, freeze it, repeat (thesis 5.6, Fig. 5-13).
 
-1. Start with an empty network on the first stage's body.
-2. Add a module of the next planned size; evolve only it with the (mu + lambda)
-   ES for up to ``generations`` generations, or until the body's maximum fitness
-   is reached (or, with ``module_patience``, until it stops improving); with
-   ``restarts``, a stalled attempt is followed by a fresh one
-   (``torchgrow.growth.module``).
-3. Freeze it.  If it raised the best fitness, growth goes on; after ``patience``
-   modules in a row without gain, or at the maximum, or at the end of the plan,
-   the stage ends and the next stage's body is grown on top of the frozen
-   network (``torchgrow.growth.stage``), until the last stage ends.
+``grow_network`` grows each stage's planned modules on that stage's body, evolving only
+the newest with the (mu + lambda) ES (``torchgrow.growth.module``), freezing it, and
+moving on to the next stage on top of the frozen network (``torchgrow.growth.stage``).
+Fitness never falls when a module is added (the all-connections-off genome; under front
+placement a module below the best is discarded).  The loop state is a ``GrowthState``:
+with the generator's state it is all a checkpoint needs, and ``grow_network(resume=...)``
+continues from it.  Observers (``GrowthObserver``) see every event.
 
-Fitness never falls when a module is added: the first population contains the
-genome whose connections are all off, which leaves the frozen network exactly as
-it was (free and rear placement).  Under front placement the outputs move to the
-new module, so no genome is guaranteed to keep the old behaviour; a front module
-whose best is below the network's best is discarded instead of frozen in.
-
-The whole loop state is a ``GrowthState``; together with the generator's state
-it is everything a checkpoint needs, and ``grow_network(resume=...)`` continues
-from it exactly where the run stopped.  Observers (``GrowthObserver``) see every
-event: the run's dashboard, console progress and checkpointer.
+When a module and a stage end: docs/architecture.md, Growth, module by module.
 """
 
 from __future__ import annotations

@@ -1,23 +1,13 @@
 """What the growth loop tells whoever watches it: one observer protocol (thesis 5.6).
 
-``grow_network(settings, observers=[...])`` calls, in this order:
+``grow_network(settings, observers=[...])`` calls ``stage_started``, ``module_started``,
+``generation``, ``module_finished`` and ``checkpoint``.  ``GrowthObserver`` implements
+every event as a no-op, so an observer overrides only what it watches: ``Dashboard``
+(TensorBoard), ``Progress`` (the console) and ``Checkpointer`` (checkpoints) are the
+run's three; ``Hooks`` makes one of plain callables for a script, ``Observers`` makes
+several one.
 
-* ``stage_started(index, stage)`` when stage ``index`` (0-based) starts, or
-  when a resumed run continues inside it; ``stage`` is its resolved ``Stage``;
-* ``module_started(index, size, generations)`` before a module's first
-  population (1-based index, its neurons, its generation budget), or when a
-  resumed run continues inside it;
-* ``generation(step, module_generation, es, fitness, evals_per_s)`` after every
-  evaluated population (0: a module's first; a restart's first counts as one);
-* ``module_finished(record, network)`` when a module is frozen (or discarded);
-* ``checkpoint(state, generator)`` at every point a run may be continued from:
-  the start, every ``checkpoint_every`` generations, after every module and
-  stage, and at the end.
-
-``GrowthObserver`` implements every event as a no-op, so an observer overrides
-only what it watches: ``Dashboard`` (TensorBoard), ``Progress`` (the console)
-and ``Checkpointer`` (checkpoints) are the run's three; ``Hooks`` makes one of
-plain callables for a script, ``Observers`` makes several one.
+The events, their arguments and their order: docs/architecture.md, Growth, module by module.
 """
 
 from __future__ import annotations

@@ -1,21 +1,13 @@
 """Placement policies: where a new module may connect (thesis 6.4, Figs. 6-14, 6-15).
 
-A policy answers, for a network whose earlier modules span neurons ``[0, start)``
-with module boundaries ``bounds`` and a new module of ``n`` neurons:
+A policy answers, for a network whose earlier modules span neurons ``[0, start)`` with
+module boundaries ``bounds`` and a new module of ``n`` neurons, which sensors and neurons
+it may hear (``permit_in``, (n, n_sensors + start + n)), which earlier neurons it may
+drive (``permit_out``, (start, n)) and where the actuator outputs are read from.  The
+policies: ``free`` (6.2), ``rear`` (Fig. 6-14) and ``front`` (Fig. 6-15, outputs on the
+newest module).  The first module hears the sensors and itself under every policy.
 
-* ``permit_in`` (n, n_sensors + start + n): which sensors and neurons it may hear;
-* ``permit_out`` (start, n): which earlier neurons it may drive;
-* where the actuator outputs are read from.
-
-``free``  (6.2): hears every sensor, every earlier neuron and itself, may drive any
-          earlier neuron; outputs stay on the first module.
-``rear``  (6.4, Fig. 6-14): connections only to and from the previous module (and
-          within itself); outputs stay on the first module.
-``front`` (6.4, Fig. 6-15): hears only the previous module (and itself), drives no
-          earlier neuron; outputs move to the new module, which therefore needs at
-          least one neuron per actuator.
-
-The first module of a network hears the sensors and itself under every policy.
+What each policy permits: docs/architecture.md, Growth, module by module.
 """
 
 from __future__ import annotations

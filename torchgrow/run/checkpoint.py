@@ -1,17 +1,12 @@
 """Checkpoints: everything needed to continue a growth run after a kill (thesis 5.6 runs are long).
 
-A checkpoint holds the growth state (network, per-module history, the module
-being evolved with its ES population and fitness, counters), the generator's
-state, the run's config and the byte length of every TensorBoard event file at
-that moment (the logger's position).  It is written with ``torch.save`` and
-read with ``torch.load(weights_only=True)`` -- nothing is unpickled -- to
-``<run dir>/checkpoints/ckpt-NNNNNN.pt`` atomically (temporary file, fsync,
-rename), so a kill during a write leaves the previous checkpoint intact; only
-the last ``keep`` are kept.
+A checkpoint holds the growth state, the generator's state, the run's config and the
+byte length of every TensorBoard event file (the logger's position).  It is written with
+``torch.save`` atomically (temporary file, fsync, rename) and read with
+``torch.load(weights_only=True)``; only the last ``keep`` are kept.  ``TORCHGROW_FAULT``
+injects a kill mid-write for the tests.
 
-Fault injection for tests: with ``TORCHGROW_FAULT=checkpoint:N`` the process
-kills itself (SIGKILL) halfway through writing the temporary file of its Nth
-checkpoint.
+What it holds, when it is written, resume and fault injection: docs/reliability.md.
 """
 
 from __future__ import annotations
