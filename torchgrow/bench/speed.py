@@ -1,23 +1,14 @@
 """One generation of the batched engine, timed against its references (``scripts/bench.py``).
 
-Three comparisons, each a ratio of times taken in the same run:
+Three comparisons, each a ratio of times taken in the same run: **pure Python** (every
+candidate simulated with nested loops, its fitness checked against the engine's),
+**neat-python** (every candidate run as ``neat.nn.RecurrentNetwork``; only its time
+counts) and **physics** (``mujoco_quadruped``: the engine's closed-loop generation beside
+the raw ``mujoco.batch`` time of the same controls, as an overhead against
+``TARGET_OVERHEAD``).  The Python references are timed on a subset of the candidates and
+scaled linearly to the population.
 
-* **pure Python** (biped 180, SADM): every candidate simulated with nested loops
-  over steps, neurons and inputs; its fitness is checked against the engine's.
-* **neat-python** (same biped): every candidate run as neat-python's own
-  ``neat.nn.RecurrentNetwork`` over the same neurons and connections (every
-  neuron one sigmoid node with bias ``-T`` and response 1, a link per nonzero
-  weight), activated once a step, the step-counting biped scored in Python.
-  neat-python has no SADM node, so its fitness differs; only its time counts.
-* **physics** (``mujoco_quadruped``, dof 1): the engine's closed-loop generation
-  beside the raw ``mujoco.batch`` time of the same model, population, steps and
-  substeps -- a loop writing the very controls the generation produced into a
-  fresh ``Batch`` and stepping it, no network -- as
-  ``overhead = (generation - physics) / physics`` (target <= ``TARGET_OVERHEAD``).
-  The raw loop's torso displacements are checked against the engine's fitness.
-
-The Python and neat-python references are timed on a subset of the candidates
-and scaled linearly to the population (each candidate costs the same).
+What each reference runs and what is checked: README.md, Benchmark.
 """
 
 from __future__ import annotations

@@ -1,18 +1,13 @@
 """``torchgrow-sweep-summary`` / ``python scripts/sweep_summary.py MULTIRUN_DIR``: one table across a sweep.
 
-A Hydra multirun (``python scripts/grow.py -m ...``) leaves one directory per
-run, each with the run's ``summary.json`` and Hydra's ``.hydra/overrides.yaml``.
-This command reads them all and writes, into the multirun directory:
+A Hydra multirun (``python scripts/grow.py -m ...``) leaves one directory per run, each
+with its ``summary.json`` and ``.hydra/overrides.yaml``.  This command reads them all and
+writes ``sweep_summary.csv``, ``sweep_summary.md`` (one row per run: the swept overrides,
+fitness, size, effort, status) and ``sweep_summary.png`` (the thesis' comparisons of
+module plans and placements, 6.3-6.5) into the multirun directory.  ``--force`` replaces
+an existing summary; errors print one line and exit with 2.
 
-* ``sweep_summary.csv`` and ``sweep_summary.md``: one row per run with the swept
-  overrides (those that differ between runs), ``best_fitness``, ``max_fitness``,
-  ``neurons``, ``module_sizes``, ``generations``, ``evaluations``, ``wall_s`` and
-  a ``status`` (``ok``, or why the run has no results);
-* ``sweep_summary.png``: best fitness and neurons against the swept values
-  (the thesis' comparisons of module plans and placements, 6.3-6.5).
-
-Existing summaries are not replaced unless ``--force`` is given.  Errors print
-one line and exit with 2.
+The columns and an example: docs/sweeps.md, The table across a sweep.
 """
 
 from __future__ import annotations
