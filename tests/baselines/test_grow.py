@@ -6,7 +6,7 @@ import pytest
 
 from tests.baselines.conftest import counted
 from torchgrow.baselines import run_grow
-from torchgrow.baselines.report import summary_rows
+from torchgrow.baselines.tables import summary_rows
 from torchgrow.cli.compare import _line
 from torchgrow.growth import grow_network
 

@@ -22,7 +22,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
-from torchgrow.baselines.report import by_method  # noqa: E402
+from torchgrow.baselines.tables import by_method  # noqa: E402
 from torchgrow.baselines.result import REACHED_SHARE, BaselineResult  # noqa: E402
 
 

@@ -25,7 +25,7 @@ from typing import TextIO
 
 from torchgrow.baselines import DEFAULT_METHODS, METHODS, TASKS, BaselineResult, Task, load_task
 from torchgrow.baselines.figure import comparison_figure
-from torchgrow.baselines.report import curves_csv, markdown, read_results, runs_csv
+from torchgrow.baselines.tables import curves_csv, markdown, read_results, runs_csv
 from torchgrow.cli.schedule import BACKENDS, run_parallel
 from torchgrow.config.validation import ConfigError
 from torchgrow.figures import save_figure

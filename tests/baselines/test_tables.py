@@ -11,7 +11,7 @@ import pytest
 
 from torchgrow.baselines import BudgetSpent, Recorder
 from torchgrow.baselines.figure import best_on_grid, comparison_figure
-from torchgrow.baselines.report import RUN_COLUMNS, curves_csv, markdown, read_results, runs_csv, span, summary_rows
+from torchgrow.baselines.tables import RUN_COLUMNS, curves_csv, markdown, read_results, runs_csv, span, summary_rows
 from torchgrow.cli.compare import _line
 
 
