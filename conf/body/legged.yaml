@@ -6,6 +6,7 @@
 #     'body.gait=[[a,c,e,g],[b,d,f,h]]' growth.module_sizes=[8,4,4] es=wide
 # The first module drives every hip (and lift), so it needs a neuron per actuator.
 # Start from the plan and ES of docs/results.md's `legged_hexapod` (README: bodies).
+# Every other setting, its default and its check: LeggedParams (torchgrow/bodies/legged/params.py).
 defaults:
   - /schema/body/legged@_here_
   - _self_
@@ -13,12 +14,3 @@ defaults:
 name: legged
 legs: [L1, L2, L3, R1, R2, R3]
 gait: [[L1, R2, L3], [R1, L2, R3]]
-actuator: 180
-range: 1
-dof: 1
-steps: 500
-lift_pulse: 1
-max_fitness: null  # null: exact, by dynamic programming (two equal groups)
-knee_reset: null
-forced_reset: false
-swing: "off"

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 from torchgrow.bodies.base import Body, Episode, Rollout
-from torchgrow.bodies.dual import DualGaitBody
-from torchgrow.bodies.integration import IntegrationBody
+from torchgrow.bodies.dual import DualGaitBody, DualGaitParams
+from torchgrow.bodies.integration import IntegrationBody, IntegrationParams
 from torchgrow.bodies.legged.body import (
     ACTUATORS,
     GAITS,
@@ -14,6 +14,7 @@ from torchgrow.bodies.legged.body import (
     Quadruped,
     walk_max_fitness,
 )
+from torchgrow.bodies.legged.params import LeggedParams, QuadrupedParams
 from torchgrow.bodies.legged.stride import StrideRule, gait_max_fitness
 from torchgrow.bodies.mujoco import MujocoBiped, MujocoQuadruped, PhysicsLegged
 from torchgrow.bodies.mujoco.params import PhysicsParams
@@ -29,19 +30,18 @@ from torchgrow.bodies.registry import (
     register_body,
     unknown_body,
 )
-from torchgrow.bodies.vision import PATTERNS, VisionBody
+from torchgrow.bodies.vision import PATTERNS, VisionBody, VisionParams
 
-for _name, _factory in {
-    "biped": Biped,
-    "quadruped": Quadruped,
-    "legged": LeggedBody,
-    "vision": VisionBody,
-    "dual_gait": DualGaitBody,
-}.items():
-    register_body(_name, _factory)
+register_body("biped", Biped, LeggedParams)
+register_body("quadruped", Quadruped, QuadrupedParams)
+register_body("legged", LeggedBody, LeggedParams)
+register_body("vision", VisionBody, VisionParams)
+register_body("dual_gait", DualGaitBody, DualGaitParams)
 register_body("mujoco_quadruped", MujocoQuadruped, PhysicsParams)
 register_body("mujoco_biped", MujocoBiped, PhysicsParams)
-# "integration" is registered by torchgrow.growth.parts, which builds its parts with the engine (8.3)
+register_body("integration", IntegrationBody, IntegrationParams)
+# torchgrow.growth.parts registers "integration" again with a factory that makes parts of network files and
+# dicts with the engine (8.3); here its networks, where given, must be parts already
 
 
 __all__ = [
@@ -52,19 +52,25 @@ __all__ = [
     "BodySpec",
     "GAITS",
     "IntegrationBody",
+    "IntegrationParams",
     "Actuator",
     "Biped",
     "Body",
     "DualGaitBody",
+    "DualGaitParams",
     "Episode",
     "MujocoBiped",
     "MujocoQuadruped",
     "PhysicsLegged",
+    "PhysicsParams",
     "LeggedBody",
+    "LeggedParams",
     "PATTERNS",
     "Quadruped",
+    "QuadrupedParams",
     "Rollout",
     "VisionBody",
+    "VisionParams",
     "gait_max_fitness",
     "StrideRule",
     "body_keys",

@@ -50,6 +50,8 @@ from typing import Any
 
 import torch
 
+from torchgrow.bodies.params import STEPS
+
 
 @dataclass(frozen=True)
 class Rollout:
@@ -125,7 +127,7 @@ class Body(ABC):
     name: str = "body"
     n_actuators: int = 0
     n_sensors: int = 0
-    steps: int = 500
+    steps: int = STEPS
     n_patterns: int = 0
     sweep: bool = False
     parts: tuple[str, ...] = ()

@@ -18,6 +18,7 @@ body's actuators, so the switching is the network's work.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 import torch
@@ -25,6 +26,43 @@ import torch
 from torchgrow.bodies.base import Body, Rollout
 from torchgrow.bodies.legged.body import LeggedBody
 from torchgrow.bodies.legged.gait import combined_metrics
+from torchgrow.bodies.legged.params import LeggedParams
+from torchgrow.bodies.params import STEPS
+
+
+@dataclass(frozen=True)
+class DualGaitParams:
+    """``body=dual_gait``: legs that walk or jump as a switch input says (7.5); defaults and checks.
+
+    The legs, actuator model and steps are each gait's ``LeggedParams``, checked there (``legged``).
+    """
+
+    legs: int | tuple[str, ...] = ("left", "right")
+    """The legs' names (or a known count), the biped's by default (7.5)."""
+    gaits: tuple[str, ...] = ("walk", "jump")
+    """Two or more distinct gaits, one per switch position: walk on +1, jump on -1 (7.5)."""
+    actuator: int = 180
+    """The hip's positions (``LeggedParams.actuator``)."""
+    range: int = 1
+    """The ground-contact range (``LeggedParams.range``)."""
+    dof: int = 1
+    """Active joints per leg (``LeggedParams.dof``)."""
+    steps: int = STEPS
+    """Network steps of each gait's evaluation (``bodies.params.STEPS``)."""
+
+    def __post_init__(self) -> None:
+        gaits = tuple(str(g) for g in self.gaits)
+        if len(gaits) < 2 or len(set(gaits)) != len(gaits):
+            raise ValueError(f"gaits={list(gaits)}: expected two or more distinct gaits to switch between")
+        object.__setattr__(self, "gaits", gaits)
+        for gait in gaits:  # each gait's legged body, checked where the legged settings are
+            self.legged(gait)
+
+    def legged(self, gait: str) -> LeggedParams:
+        """The settings of the legged body that scores ``gait`` (7.5)."""
+        return LeggedParams(
+            legs=self.legs, gait=gait, actuator=self.actuator, range=self.range, dof=self.dof, steps=self.steps
+        )
 
 
 class DualGaitBody(Body):
@@ -32,26 +70,18 @@ class DualGaitBody(Body):
 
     name = "dual_gait"
 
-    def __init__(
-        self,
-        *,
-        legs: list[str] | int = 2,
-        gaits: list[str] | tuple[str, ...] = ("walk", "jump"),
-        actuator: int = 180,
-        range: int = 1,  # noqa: A002 -- the thesis' word
-        dof: int = 1,
-        steps: int = 500,
-    ) -> None:
-        gaits = [str(g) for g in gaits]
-        if len(gaits) < 2 or len(set(gaits)) != len(gaits):
-            raise ValueError(f"gaits={gaits}: expected two or more distinct gaits to switch between")
-        self.gaits = tuple(gaits)
-        self.bodies = [
-            LeggedBody(legs=legs, gait=g, actuator=actuator, range=range, dof=dof, steps=steps) for g in gaits
-        ]
+    def __init__(self, params: DualGaitParams | None = None, **settings: Any) -> None:
+        """The body of ``params`` (or of the keyword ``settings``, checked by ``DualGaitParams``), 7.5."""
+        if params is not None and settings:
+            raise TypeError(f"body {self.name!r}: give its params or its settings, not both")
+        p = params if params is not None else DualGaitParams(**settings)
+        self.params = p
+        gaits = p.gaits
+        self.gaits = gaits
+        self.bodies = [LeggedBody(p.legged(g)) for g in gaits]
         first = self.bodies[0]
-        self.legs, self.actuator, self.range, self.dof, self.steps = first.legs, first.actuator, range, dof, steps
-        self.actuator_name = actuator
+        self.legs, self.actuator, self.range, self.dof, self.steps = first.legs, first.actuator, p.range, p.dof, p.steps
+        self.actuator_name = p.actuator
         self.n_actuators = first.n_actuators
         self.n_patterns = len(gaits)
         self.n_sensors = 1 if len(gaits) == 2 else len(gaits)

@@ -33,12 +33,48 @@ their dicts with the engine, so the bodies import neither engine nor io.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 import torch
 
 from torchgrow.bodies.base import Body, Part, Rollout
+from torchgrow.bodies.params import STEPS, check_steps
 from torchgrow.bodies.vision import VisionBody
+
+
+@dataclass(frozen=True)
+class IntegrationParams:
+    """``body=integration``: the vision network selects which gait network reaches the outputs (8.3).
+
+    Its defaults and checks; ``torchgrow.growth.parts.integration_body`` turns ``networks`` into parts.
+    """
+
+    select: str = "vision"
+    """The stage (or ``networks`` entry) whose vision network selects the gait."""
+    gaits: tuple[str, ...] = ("walk", "jump")
+    """Two or more distinct stages (or ``networks`` entries) whose gait networks are relayed."""
+    select_patterns: tuple[str, ...] = ("walk", "retreat")
+    """The vision pattern that selects each gait, in the order of ``gaits`` (8.3)."""
+    steps: int = STEPS
+    """Network steps of each pattern's evaluation (``bodies.params.STEPS``)."""
+    networks: Any = None
+    """None: the networks of the stages named above (bound as the stage starts); else one per name:
+    network files, network dicts, networks or ``Part``s, by name."""
+
+    def __post_init__(self) -> None:
+        gaits, select_patterns = tuple(map(str, self.gaits)), tuple(map(str, self.select_patterns))
+        if len(gaits) < 2 or len(set(gaits)) != len(gaits) or self.select in gaits:
+            raise ValueError(f"gaits={list(gaits)}: expected two or more distinct names, none of them {self.select!r}")
+        if len(select_patterns) != len(gaits):
+            raise ValueError(f"select_patterns={list(select_patterns)}: expected one vision pattern per gait {gaits}")
+        check_steps(self.steps)
+        if self.networks is not None:
+            missing = sorted({self.select, *gaits} - set(self.networks))
+            if missing:
+                raise ValueError(f"networks: missing {missing}; expected one per name of {[self.select, *gaits]}")
+        object.__setattr__(self, "gaits", gaits)
+        object.__setattr__(self, "select_patterns", select_patterns)
 
 
 class IntegrationBody(Body):
@@ -47,34 +83,24 @@ class IntegrationBody(Body):
     name = "integration"
     sweep = True
 
-    def __init__(
-        self,
-        *,
-        select: str = "vision",
-        gaits: list[str] | tuple[str, ...] = ("walk", "jump"),
-        select_patterns: list[str] | tuple[str, ...] = ("walk", "retreat"),
-        steps: int = 500,
-        networks: dict[str, Part] | None = None,
-    ) -> None:
-        gaits, select_patterns = tuple(map(str, gaits)), tuple(map(str, select_patterns))
-        if len(gaits) < 2 or len(set(gaits)) != len(gaits) or select in gaits:
-            raise ValueError(f"gaits={list(gaits)}: expected two or more distinct names, none of them {select!r}")
-        if len(select_patterns) != len(gaits):
-            raise ValueError(f"select_patterns={list(select_patterns)}: expected one vision pattern per gait {gaits}")
-        if steps < 1:
-            raise ValueError(f"steps must be >= 1, got {steps}")
-        self.select, self.gaits, self.select_patterns, self.steps = select, gaits, select_patterns, steps
-        self.names = (select, *gaits)
-        self.parts = self.names if networks is None else ()  # bound at its stage's start, from those stages
-        self.n_patterns = len(gaits)
+    def __init__(self, params: IntegrationParams | None = None, **settings: Any) -> None:
+        """The body of ``params`` (or of the keyword ``settings``, checked by ``IntegrationParams``), 8.3.
+
+        Its ``networks``, where given, are ``Part``s (``torchgrow.growth.parts.integration_body`` makes them).
+        """
+        if params is not None and settings:
+            raise TypeError(f"body {self.name!r}: give its params or its settings, not both")
+        p = params if params is not None else IntegrationParams(**settings)
+        self.params = p
+        self.select, self.gaits, self.select_patterns, self.steps = p.select, p.gaits, p.select_patterns, p.steps
+        self.names = (p.select, *p.gaits)
+        self.parts = self.names if p.networks is None else ()  # bound at its stage's start, from those stages
+        self.n_patterns = len(p.gaits)
         self.networks: dict[str, Part] = {}
         self.n_actuators = 2
         self._sensors: torch.Tensor | None = None
-        if networks is not None:
-            missing = sorted(set(self.names) - set(networks))
-            if missing:
-                raise ValueError(f"networks: missing {missing}; expected one per name of {list(self.names)}")
-            self.bind(networks)
+        if p.networks is not None:
+            self.bind(dict(p.networks))
 
     def bind(self, parts: dict[str, Part]) -> None:
         """Take the vision and gait networks (by stage name, as ``Part``s) and record what each outputs (8.3)."""

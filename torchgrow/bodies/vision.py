@@ -62,7 +62,7 @@ evolved on one pattern more than the network has mastered so far
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import torch
@@ -153,6 +153,31 @@ def _parse(patterns: Any, grid: int) -> tuple[Pattern, ...]:
     return tuple(out)
 
 
+@dataclass(frozen=True)
+class VisionParams:
+    """``body=vision``: the pixel grid, its patterns and how they are presented (8.2); defaults and checks."""
+
+    grid: int = 1
+    """1, 3 or 5: the centre 1x1, the 3x3 or the whole 5x5 grid (8.2's stages)."""
+    present: str = "gradual"
+    """gradual: one pattern more per module (8.2); all: every pattern to every module."""
+    patterns: tuple[Any, ...] | None = None
+    """None: the grid's built-in patterns (``PATTERNS``); or a list of {name, pixels, legs}."""
+    shown: int | None = field(default=None, metadata={"config": False})
+    """How many of the patterns the next module sees (``for_module``; None: all); not a config key."""
+
+    def __post_init__(self) -> None:
+        if self.grid not in PATTERNS:
+            raise ValueError(f"grid={self.grid}: expected 1, 3 or 5 (the 1x1, 3x3 and 5x5 sensor blocks of 8.2)")
+        if self.present not in ("gradual", "all"):
+            raise ValueError(f"present={self.present!r}: expected 'gradual' (one pattern more per module) or 'all'")
+        patterns = None if self.patterns is None else _parse(self.patterns, self.grid)
+        k = len(PATTERNS[self.grid] if patterns is None else patterns)
+        if self.shown is not None and not 1 <= self.shown <= k:
+            raise ValueError(f"shown={self.shown}: expected 1..{k} (the stage has {k} patterns)")
+        object.__setattr__(self, "patterns", patterns)
+
+
 class VisionBody(Body):
     """A pixel grid and its patterns, each to be answered by a leg pattern in 1 step (thesis 8.2)."""
 
@@ -161,26 +186,18 @@ class VisionBody(Body):
     steps = 1
     sweep = True
 
-    def __init__(
-        self,
-        *,
-        grid: int = 1,
-        present: str = "gradual",
-        patterns: list[dict[str, Any]] | None = None,
-        shown: int | None = None,
-    ) -> None:
-        if grid not in PATTERNS:
-            raise ValueError(f"grid={grid}: expected 1, 3 or 5 (the 1x1, 3x3 and 5x5 sensor blocks of 8.2)")
-        if present not in ("gradual", "all"):
-            raise ValueError(f"present={present!r}: expected 'gradual' (one pattern more per module) or 'all'")
-        self.grid, self.present = grid, present
-        self.custom = patterns is not None
-        self.patterns = _parse(patterns, grid)
+    def __init__(self, params: VisionParams | None = None, **settings: Any) -> None:
+        """The body of ``params`` (or of the keyword ``settings``, checked by ``VisionParams``), 8.2."""
+        if params is not None and settings:
+            raise TypeError(f"body {self.name!r}: give its params or its settings, not both")
+        p = params if params is not None else VisionParams(**settings)
+        self.params = p
+        self.grid, self.present = p.grid, p.present
+        self.custom = p.patterns is not None
+        self.patterns = PATTERNS[p.grid] if p.patterns is None else p.patterns
         k = len(self.patterns)
-        if shown is not None and not 1 <= shown <= k:
-            raise ValueError(f"shown={shown}: expected 1..{k} (the stage has {k} patterns)")
-        self.shown = k if shown is None else shown
-        self.n_sensors = grid * grid
+        self.shown = k if p.shown is None else p.shown
+        self.n_sensors = p.grid * p.grid
         self.n_patterns = self.shown
         shown_patterns = self.patterns[: self.shown]
         self._pixels = torch.tensor([pixel_values(p) for p in shown_patterns])  # (K, S)
@@ -194,7 +211,7 @@ class VisionBody(Body):
         shown = min(len(self.patterns), mastered + 1)
         if shown == self.shown:
             return self
-        return VisionBody(grid=self.grid, present=self.present, patterns=list(self.patterns), shown=shown)
+        return VisionBody(replace(self.params, patterns=self.patterns, shown=shown))
 
     def sensor_inputs(self, batch: int, *, device: torch.device, dtype: torch.dtype) -> torch.Tensor:
         """The shown patterns' pixels, (1, P, K, grid**2): +1 ON, -1 OFF."""

@@ -18,71 +18,19 @@ names its schema in its defaults list (``- /schema/body/biped@_here_``), and
 from __future__ import annotations
 
 from dataclasses import dataclass, field, fields, is_dataclass, make_dataclass
-from typing import Any, List, Optional, get_args, get_origin, get_type_hints  # noqa: UP035 -- OmegaConf's generics
+from types import UnionType
+from typing import Any, List, Optional, Union, get_args, get_origin, get_type_hints  # noqa: UP035 -- OmegaConf's
 
 from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING
 
 from torchgrow.bodies.mujoco.terrain import TerrainPlan
 from torchgrow.bodies.registry import PARAMS, load_plugins
+from torchgrow.config.flags import RunFlags
 from torchgrow.config.plans import CheckpointPlan, GrowthPlan
 from torchgrow.evaluator.plan import EvaluatorPlan
 from torchgrow.evolve.es import MuPlusLambda
 from torchgrow.network.neurons import NEURONS, NeuronModel
-
-
-@dataclass
-class LeggedSchema:
-    """``body=biped|quadruped|legged``: legs, gait, actuator model (5.4, 6.3, 7.3)."""
-
-    name: str = "biped"
-    legs: Any = 2
-    gait: Any = "walk"
-    actuator: int = 180
-    range: int = 1
-    dof: int = 1
-    steps: int = 500
-    max_fitness: Optional[float] = None  # noqa: UP045
-    lift_pulse: int = 1
-    knee_reset: Optional[int] = None  # noqa: UP045 -- null: off (the thesis' rule of 5.4)
-    forced_reset: bool = False
-    swing: str = "off"
-    sensors: List[str] = field(default_factory=list)  # noqa: UP006 -- [hip]: closed loop on the hip positions
-
-
-@dataclass
-class VisionSchema:
-    """``body=vision``: the pixel grid, its patterns and how they are presented (8.2)."""
-
-    name: str = "vision"
-    grid: int = 1
-    present: str = "gradual"
-    patterns: Optional[List[Any]] = None  # noqa: UP006, UP045 -- null: the built-in set of the grid
-
-
-@dataclass
-class DualGaitSchema:
-    """``body=dual_gait``: legs that walk or jump as a switch input says (7.5)."""
-
-    name: str = "dual_gait"
-    legs: Any = 2
-    gaits: List[str] = field(default_factory=lambda: ["walk", "jump"])  # noqa: UP006
-    actuator: int = 180
-    range: int = 1
-    dof: int = 1
-    steps: int = 500
-
-
-@dataclass
-class IntegrationSchema:
-    """``body=integration``: the vision network selects which gait network reaches the outputs (8.3)."""
-
-    name: str = "integration"
-    select: str = "vision"
-    gaits: List[str] = field(default_factory=lambda: ["walk", "jump"])  # noqa: UP006
-    select_patterns: List[str] = field(default_factory=lambda: ["walk", "retreat"])  # noqa: UP006
-    steps: int = 500
-    networks: Optional[Any] = None  # noqa: UP045 -- null: the networks of the stages named above
 
 
 def neuron_schema(model: NeuronModel) -> type:
@@ -92,19 +40,30 @@ def neuron_schema(model: NeuronModel) -> type:
 
 
 def _omegaconf_type(hint: Any) -> Any:
-    """A type OmegaConf accepts for ``hint`` (tuples become lists, ``X | None`` Optional)."""
+    """A type OmegaConf accepts for ``hint`` (tuples become lists, ``X | None`` Optional, other unions Any)."""
     args = [a for a in get_args(hint) if a is not Ellipsis]
     if get_origin(hint) in (tuple, list):
         return List[_omegaconf_type(args[0])]  # noqa: UP006
-    if type(None) in args:
-        return Optional[_omegaconf_type(next(a for a in args if a is not type(None)))]  # noqa: UP045
+    if get_origin(hint) in (Union, UnionType):
+        kinds = [a for a in args if a is not type(None)]
+        if len(kinds) > 1:  # say legs: a count or names; the params' __post_init__ checks which
+            return Any
+        if len(kinds) < len(args):
+            return Optional[_omegaconf_type(kinds[0])]  # noqa: UP045
     return hint
 
 
-def schema_of(cls: type, name: str, *, leading: tuple[tuple[str, type, Any], ...] = ()) -> type:
-    """A mutable schema dataclass with the fields, types and defaults of the frozen dataclass ``cls``.
+def schema_of(
+    cls: type,
+    name: str,
+    *,
+    leading: tuple[tuple[str, Any, Any], ...] = (),
+    trailing: tuple[tuple[str, Any, Any], ...] = (),
+) -> type:
+    """A mutable schema dataclass with the fields, types and defaults of the frozen dataclass ``cls`` (5.6).
 
-    ``leading``: fields (name, type, ``field(...)``) put before ``cls``' own, such as a body's ``name``.
+    ``leading``, ``trailing``: fields (name, type, ``field(...)``) put before and after ``cls``' own,
+    such as a body's ``name``.
     """
     hints = get_type_hints(cls)
     out = list(leading)
@@ -121,7 +80,9 @@ def schema_of(cls: type, name: str, *, leading: tuple[tuple[str, type, Any], ...
         else:
             spec = field(default=default)
         out.append((f.name, _omegaconf_type(hints[f.name]), spec))
-    return make_dataclass(name, out)
+    schema = make_dataclass(name, [*out, *trailing])
+    schema.__doc__ = f"The Hydra schema of ``{cls.__name__}``: its config fields and defaults."
+    return schema
 
 
 @dataclass
@@ -138,33 +99,28 @@ CheckpointSchema = schema_of(CheckpointPlan, "CheckpointSchema")  # ``checkpoint
 EvaluatorSchema = schema_of(EvaluatorPlan, "EvaluatorSchema")  # ``evaluator=local|ray``: where a generation is scored
 
 
-@dataclass
-class TorchgrowSchema:
-    """The top level of ``conf/config.yaml``."""
-
-    body: Any = MISSING
-    neuron: Any = MISSING
-    placement: Any = MISSING
-    es: Any = MISSING
-    evaluator: Any = MISSING
-    growth: GrowthSchema = field(default_factory=GrowthSchema)
-    checkpoint: CheckpointSchema = field(default_factory=CheckpointSchema)
-    seed: int = 0
-    device: str = "cpu"
-    quiet: bool = False
-    film: bool = True
-    resume: Optional[str] = None  # noqa: UP045
-    stages: Optional[List[Any]] = None  # noqa: UP006, UP045 -- a deconstraint curriculum (see config/validation.py)
+TorchgrowSchema = schema_of(
+    RunFlags,
+    "TorchgrowSchema",
+    leading=(
+        ("body", Any, field(default=MISSING)),
+        ("neuron", Any, field(default=MISSING)),
+        ("placement", Any, field(default=MISSING)),
+        ("es", Any, field(default=MISSING)),
+        ("evaluator", Any, field(default=MISSING)),
+        ("growth", GrowthSchema, field(default_factory=GrowthSchema)),
+        ("checkpoint", CheckpointSchema, field(default_factory=CheckpointSchema)),
+    ),
+    # a deconstraint curriculum (see config/validation.py)
+    trailing=(("stages", Optional[List[Any]], field(default=None)),),  # noqa: UP006, UP045
+)
+"""The top level of ``conf/config.yaml``: the groups, then ``RunFlags``' fields and defaults, then ``stages``."""
 
 
 def register() -> None:
     """Store every schema in Hydra's ConfigStore (idempotent)."""
     cs = ConfigStore.instance()
     cs.store(name="torchgrow_schema", node=TorchgrowSchema)
-    cs.store(group="schema/body", name="legged", node=LeggedSchema)
-    cs.store(group="schema/body", name="vision", node=VisionSchema)
-    cs.store(group="schema/body", name="dual_gait", node=DualGaitSchema)
-    cs.store(group="schema/body", name="integration", node=IntegrationSchema)
     for name, params in PARAMS.items():  # the bodies registered with a params dataclass (registry.py)
         cs.store(group="schema/body", name=name, node=body_schema(name, params))
     for model in NEURONS.values():

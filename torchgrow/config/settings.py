@@ -12,6 +12,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from torchgrow.bodies.base import Body
+from torchgrow.config.flags import RunFlags
 from torchgrow.config.plans import CheckpointPlan, GrowthPlan
 from torchgrow.evaluator.plan import EvaluatorPlan
 from torchgrow.evolve.es import MuPlusLambda
@@ -69,15 +70,16 @@ class Settings:
     names none); ``body``, ``placement``, ``growth``, ``es`` and ``init_ranges``
     are the first stage's; ``for_stage(k)`` is stage k alone as a one-stage run.
     ``evaluator``: where each generation is scored (``local``, or ``ray`` actors).
+    The run-wide flags' defaults are ``RunFlags``' (``config/flags.py``), which checks them.
     """
 
     neuron: NeuronModel
     stages: tuple[Stage, ...]
-    seed: int = 0
-    device: str = "cpu"
-    quiet: bool = False
+    seed: int = RunFlags.seed
+    device: str = RunFlags.device
+    quiet: bool = RunFlags.quiet
     checkpoint: CheckpointPlan = CheckpointPlan()
-    film: bool = True
+    film: bool = RunFlags.film
     evaluator: EvaluatorPlan = EvaluatorPlan()
 
     body = _FirstStage()

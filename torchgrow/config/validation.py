@@ -2,10 +2,12 @@
 
 Every value is checked before any work starts, and every stage is resolved
 here, once, into the frozen ``Stage`` objects of ``torchgrow.config.settings`` that
-every reader takes (no field is left to inherit); defaults are the dataclasses'
-own (``GrowthPlan``, ``CheckpointPlan``, ``MuPlusLambda``).  Every check that
-can fail, the module plan against the body included, runs here. a bad one raises ``ConfigError``
-whose message names the key, the value and what is allowed.  The groups are
+every reader takes (no field is left to inherit).  Each key's default and its
+one check belong to its frozen dataclass (``RunFlags``, ``GrowthPlan``,
+``CheckpointPlan``, ``MuPlusLambda``, each body's params): validate builds them
+and turns their ``ValueError`` into a ``ConfigError`` that names the key, the
+value and what is allowed; what no one dataclass can check (unknown keys, the
+stages, the module plan against the body) is checked here.  The groups are
 ``body`` (registry in ``torchgrow.bodies``), ``neuron`` (``torchgrow.network.neurons``:
 ``name`` plus an initial range per parameter, inside the parameter's bounds),
 ``placement`` (``free``, ``rear``, ``front``), ``es`` (``MuPlusLambda``), ``growth``
@@ -21,13 +23,14 @@ from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 
-import torchgrow.config.schema  # noqa: F401 -- registers the config schemas with Hydra
 from torchgrow.bodies import Body, make_body, unknown_body
+from torchgrow.config.flags import RunFlags
 from torchgrow.config.plans import BASE_PLAN, CheckpointPlan, GrowthPlan
+from torchgrow.config.schema import TorchgrowSchema  # importing it registers the config schemas with Hydra
 from torchgrow.config.settings import Settings, Stage
 from torchgrow.evaluator.check import evaluator_plan
 from torchgrow.evaluator.plan import EvaluatorPlan
-from torchgrow.evolve.es import TIES, MuPlusLambda
+from torchgrow.evolve.es import MuPlusLambda
 from torchgrow.network.neurons import NEURONS, NeuronModel
 from torchgrow.network.placement import PLACEMENTS, Placement
 
@@ -110,42 +113,25 @@ def _neuron(data: dict[str, Any]) -> tuple[NeuronModel, dict[str, tuple[float, f
 
 
 def _es(data: dict[str, Any]) -> MuPlusLambda:
-    allowed = {f.name for f in fields(MuPlusLambda)}
-    _unknown("es", data, allowed)
-    d = _defaults(MuPlusLambda)
-    mu = _int("es.mu", data.get("mu", d["mu"]), low=1)
-    lam = _int("es.lam", data.get("lam", d["lam"]), low=1)
-    probs = {
-        k: _real(f"es.{k}", data[k], low=0.0, high=1.0)
-        for k in ("crossover_p", "mutation_p", "status_flip_p", "status_init_p")
-        if k in data
-    }
-    sigma = _real("es.sigma", data.get("sigma", d["sigma"]), low=0.0, high=math.inf)
-    ties = data.get("ties", d["ties"])
-    if ties not in TIES:
-        raise ConfigError(f"es.ties={ties!r}: expected one of {', '.join(TIES)} (who wins a tie in the selection)")
-    return MuPlusLambda(mu=mu, lam=lam, sigma=sigma, ties=ties, **probs)
+    """The ``es`` group: ``MuPlusLambda`` of its keys, checked by its ``__post_init__`` (5.3)."""
+    _unknown("es", data, {f.name for f in fields(MuPlusLambda)})
+    return _built(MuPlusLambda, data)
 
 
 def _growth(data: dict[str, Any]) -> GrowthPlan:
-    """The ``growth`` group; ``module_sizes`` null (or unset) is ``GrowthPlan``'s default plan, widened to the body
-    by ``_fit_plan``."""
-    allowed = {f.name for f in fields(GrowthPlan)}
-    _unknown("growth", data, allowed)
-    d = _defaults(GrowthPlan)
-    sizes = data.get("module_sizes")
-    sizes = list(BASE_PLAN) if sizes is None else sizes
-    if not isinstance(sizes, list):
-        raise ConfigError(f"growth.module_sizes={sizes!r}: expected a list of module sizes, e.g. [2, 2, 3]")
-    for i, s in enumerate(sizes):
-        _int(f"growth.module_sizes[{i}]", s, low=1)
-    ints = {"max_modules": 0, "default_size": 1, "generations": 0, "patience": 1, "module_patience": 1, "restarts": 0}
-    values: dict[str, Any] = {
-        k: _int(f"growth.{k}", data.get(k, d[k]), low=low, allow_none=d[k] is None) for k, low in ints.items()
-    }
-    for k in ("listen_first", "full_sensors", "hear_sensors"):
-        values[k] = _bool(f"growth.{k}", data.get(k, d[k]))
-    return GrowthPlan(module_sizes=tuple(sizes), **values)
+    """The ``growth`` group, checked by ``GrowthPlan``; ``module_sizes`` null (or unset) is ``BASE_PLAN``,
+    widened to the body by ``_fit_plan``."""
+    _unknown("growth", data, {f.name for f in fields(GrowthPlan)})
+    plan = _built(GrowthPlan, data)
+    return plan if plan.module_sizes is not None else replace(plan, module_sizes=BASE_PLAN)
+
+
+def _built(cls: type, data: dict[str, Any]) -> Any:
+    """``cls(**data)``, its ``__post_init__``'s ``ValueError`` (the one check of each key) made a ``ConfigError``."""
+    try:
+        return cls(**data)
+    except ValueError as err:
+        raise ConfigError(str(err)) from None
 
 
 def _bool(key: str, value: Any) -> bool:
@@ -284,35 +270,16 @@ def _check_plan(where: str, plan: GrowthPlan, placement: Placement, body: Body, 
         )
 
 
-def _run_flags(cfg: DictConfig | dict) -> tuple[int, str, bool, bool]:
-    """The run-wide ``seed``, ``device``, ``quiet`` and ``film``, checked."""
-    seed = _int("seed", cfg.get("seed", 0), low=0)
-    device = cfg.get("device", "cpu")
-    if not isinstance(device, str) or not (device == "cpu" or device.startswith("cuda")):
-        raise ConfigError(f"device={device!r}: expected 'cpu' or 'cuda' (or 'cuda:N')")
-    if device.startswith("cuda"):
-        import torch
-
-        if not torch.cuda.is_available():
-            raise ConfigError(f"device={device!r}: CUDA is not available on this machine; use device=cpu")
-    quiet = cfg.get("quiet", False)
-    if not isinstance(quiet, bool):
-        raise ConfigError(f"quiet={quiet!r}: expected true or false")
-    film = cfg.get("film", True)
-    if not isinstance(film, bool):
-        raise ConfigError(f"film={film!r}: expected true or false (filmstrips of a physics body's best candidate)")
-    return seed, device, quiet, film
+def _run_flags(cfg: DictConfig | dict) -> RunFlags:
+    """The run-wide ``seed``, ``device``, ``quiet``, ``film`` and ``resume``, checked by ``RunFlags``."""
+    return _built(RunFlags, {f.name: cfg.get(f.name) for f in fields(RunFlags) if f.name in cfg})
 
 
 def _checkpoint(cfg: DictConfig | dict) -> CheckpointPlan:
-    """The ``checkpoint`` group: how often to checkpoint and how many to keep."""
+    """The ``checkpoint`` group, checked by ``CheckpointPlan``: how often to checkpoint and how many to keep."""
     ck = _container(cfg, "checkpoint") if cfg.get("checkpoint") is not None else {}
-    _unknown("checkpoint", ck, {"every", "keep"})
-    d = _defaults(CheckpointPlan)
-    return CheckpointPlan(
-        every=_int("checkpoint.every", ck.get("every", d["every"]), low=0),
-        keep=_int("checkpoint.keep", ck.get("keep", d["keep"]), low=1),
-    )
+    _unknown("checkpoint", ck, {f.name for f in fields(CheckpointPlan)})
+    return _built(CheckpointPlan, ck)
 
 
 def _evaluator(cfg: DictConfig | dict, stages: tuple[Stage, ...]) -> EvaluatorPlan:
@@ -324,29 +291,9 @@ def _evaluator(cfg: DictConfig | dict, stages: tuple[Stage, ...]) -> EvaluatorPl
         raise ConfigError(str(err)) from None
 
 
-def _defaults(cls: type) -> dict[str, Any]:
-    """The field defaults of the frozen dataclass ``cls``: the one place each default is written."""
-    return {f.name: f.default for f in fields(cls)}
-
-
 def validate(cfg: DictConfig | dict) -> Settings:
     """Check a composed config and build its objects; raise ``ConfigError`` on any bad value."""
-    top = {
-        "body",
-        "neuron",
-        "placement",
-        "es",
-        "growth",
-        "seed",
-        "device",
-        "quiet",
-        "film",
-        "hydra",
-        "checkpoint",
-        "resume",
-        "stages",
-        "evaluator",
-    }
+    top = {f.name for f in fields(TorchgrowSchema)} | {"hydra"}
     keys = set(cfg.keys())
     _unknown("config", {k: None for k in keys}, top)
     neuron_cfg = _container(cfg, "neuron")
@@ -358,7 +305,7 @@ def validate(cfg: DictConfig | dict) -> Settings:
             f"placement.name={pl.get('name')!r}: unknown placement; expected one of: {', '.join(PLACEMENTS)}"
         )
     es = _es(_container(cfg, "es"))
-    seed, device, quiet, film = _run_flags(cfg)
+    flags = _run_flags(cfg)
     checkpoint = _checkpoint(cfg)
     run = _RunDefaults(
         body=_container(cfg, "body"),
@@ -370,4 +317,5 @@ def validate(cfg: DictConfig | dict) -> Settings:
         ranges=ranges,
     )
     stages = _stages(cfg, run)
-    return Settings(model, stages, seed, device, quiet, checkpoint, film, _evaluator(cfg, stages))
+    evaluator = _evaluator(cfg, stages)
+    return Settings(model, stages, flags.seed, flags.device, flags.quiet, checkpoint, flags.film, evaluator)

@@ -24,6 +24,7 @@ draw comes from the ``torch.Generator`` passed in.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import torch
@@ -32,6 +33,9 @@ from torchgrow.evolve.genome import GenomeSpec, Population
 
 TIES = ("elders", "children")
 """Who wins a tie in the plus selection: the older genome, or the child."""
+
+PROBABILITIES = ("crossover_p", "mutation_p", "status_flip_p", "status_init_p")
+"""The ES's settings that are shares in [0, 1]."""
 
 
 @dataclass(frozen=True)
@@ -53,25 +57,41 @@ class MuPlusLambda:
     """(mu + lambda) ES with the thesis' operators and defaults (5.3)."""
 
     mu: int = 100
+    """Parents (5.3)."""
     lam: int = 600
+    """Children per generation (population mu + lam: 700)."""
     crossover_p: float = 0.85
+    """Crossover between two elite parents, else a copy."""
     mutation_p: float = 0.25
+    """Per real gene."""
     sigma: float = 0.05
+    """The Gaussian mutation step."""
     status_flip_p: float = 0.05
+    """Per connection status gene."""
     status_init_p: float = 0.2
+    """The share of permitted connections present in a fresh genome."""
     ties: str = "elders"
+    """Who wins a tie: elders (no drift, the default) or children (neutral drift)."""
 
     def __post_init__(self) -> None:
-        if self.mu < 1 or self.lam < 1:
-            raise ValueError(f"mu and lambda must be >= 1, got mu={self.mu}, lambda={self.lam}")
-        for name in ("crossover_p", "mutation_p", "status_flip_p", "status_init_p"):
-            v = getattr(self, name)
-            if not 0.0 <= v <= 1.0:
-                raise ValueError(f"{name} must be in [0, 1], got {v}")
-        if not self.sigma >= 0:  # also rejects NaN
-            raise ValueError(f"sigma must be >= 0, got {self.sigma}")
+        """The ES's one check of its settings (``es.<key>`` of a config, 5.3): integers, shares, a step."""
+        for key in ("mu", "lam"):
+            value = getattr(self, key)
+            if isinstance(value, bool) or not isinstance(value, int):
+                raise ValueError(f"es.{key}={value!r}: expected an integer >= 1")
+            if value < 1:
+                raise ValueError(f"es.{key}={value}: must be >= 1")
+        for key, high in (*((k, 1.0) for k in PROBABILITIES), ("sigma", math.inf)):
+            value = getattr(self, key)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+                raise ValueError(f"es.{key}={value!r}: expected a number in [0, {high:g}]")
+            if not 0.0 <= value <= high:
+                raise ValueError(f"es.{key}={value}: must be in [0, {high:g}]")
+            object.__setattr__(self, key, float(value))
         if self.ties not in TIES:
-            raise ValueError(f"ties={self.ties!r}: expected one of {', '.join(TIES)}")
+            raise ValueError(
+                f"es.ties={self.ties!r}: expected one of {', '.join(TIES)} (who wins a tie in the selection)"
+            )
 
     def init(self, spec: GenomeSpec, generator: torch.Generator, device: torch.device) -> Population:
         """The first population of mu + lambda genomes; genome 0 has every connection off."""

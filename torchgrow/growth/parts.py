@@ -11,13 +11,14 @@ or networks) it turns into parts.
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 import torch
 
 from torchgrow.bodies.base import Body, Part
-from torchgrow.bodies.integration import IntegrationBody
+from torchgrow.bodies.integration import IntegrationBody, IntegrationParams
 from torchgrow.bodies.registry import register_body
 from torchgrow.engine import network_candidates, run_network, simulate_network
 from torchgrow.network.file import load_network, network_from_dict, network_to_dict
@@ -53,17 +54,11 @@ def bind_parts(body: Body, networks: dict[str, ModularNetwork]) -> None:
     body.bind({k: as_part(v) for k, v in networks.items()})
 
 
-def integration_body(
-    *,
-    select: str = "vision",
-    gaits: list[str] | tuple[str, ...] = ("walk", "jump"),
-    select_patterns: list[str] | tuple[str, ...] = ("walk", "retreat"),
-    steps: int = 500,
-    networks: dict[str, Any] | None = None,
-) -> IntegrationBody:
-    """``body=integration`` (8.3), its ``networks`` (files, dicts or networks by stage name) made parts."""
-    parts = None if networks is None else {k: part_of(v, k) for k, v in networks.items()}
-    return IntegrationBody(select=select, gaits=gaits, select_patterns=select_patterns, steps=steps, networks=parts)
+def integration_body(params: IntegrationParams) -> IntegrationBody:
+    """``body=integration`` (8.3) of ``params``, its ``networks`` (files, dicts, networks by stage name) made parts."""
+    if params.networks is None:
+        return IntegrationBody(params)
+    return IntegrationBody(replace(params, networks={k: part_of(v, k) for k, v in params.networks.items()}))
 
 
-register_body("integration", integration_body)
+register_body("integration", integration_body, IntegrationParams, replace=True)

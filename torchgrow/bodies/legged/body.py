@@ -3,8 +3,8 @@
 A legged body is its legs (names), its actuator model and its gait: groups of
 legs that move in phase, the groups in anti-phase (biped walk {L},{R}; biped jump
 {L,R}; quadruped trot {FL,RR},{FR,RL}; pronk {FL,FR,RL,RR}).  A new leg count or
-gait is a config entry; the known ones and the config's checks are
-``config.py``.
+gait is a config entry; the known ones are ``config.py``, the settings, their
+defaults and checks ``params.py`` (``LeggedParams``).
 
 Actuators (5.4).  Each leg's hip (the first, active joint) has positions 0 (fully
 forward) to N (fully back) and moves one position a step: back when its output
@@ -72,19 +72,10 @@ from typing import Any
 import torch
 
 from torchgrow.bodies.base import Body, Rollout
-from torchgrow.bodies.legged.config import (
-    ACTUATORS,
-    GAITS,
-    LEGS,
-    Actuator,
-    actuator_model,
-    check_max_fitness,
-    gait_groups,
-    leg_names,
-    sensor_names,
-)
+from torchgrow.bodies.legged.config import ACTUATORS, GAITS, LEGS, Actuator
 from torchgrow.bodies.legged.episode import LeggedEpisode
 from torchgrow.bodies.legged.gait import gait_metrics
+from torchgrow.bodies.legged.params import LeggedParams, QuadrupedParams
 from torchgrow.bodies.legged.stride import StrideRule, gait_max_fitness, stride_rule
 
 
@@ -106,38 +97,27 @@ class LeggedBody(Body):
 
     name = "legged"
 
-    def __init__(
-        self,
-        *,
-        legs: list[str] | tuple[str, ...] | int = 2,
-        gait: str | list[list[str]] = "walk",
-        actuator: int = 180,
-        range: int = 1,  # noqa: A002 -- the thesis' word (5.4: range 1, range 2)
-        dof: int = 1,
-        steps: int = 500,
-        max_fitness: float | None = None,
-        lift_pulse: int = 1,
-        knee_reset: int | None = None,
-        forced_reset: bool = False,
-        swing: str = "off",
-        sensors: list[str] | tuple[str, ...] = (),
-    ) -> None:
-        """The body of ``legs``, ``gait`` and actuator model, its config checked (``legged_config``)."""
-        self.legs = leg_names(legs)
-        self.gait_name, self.groups = gait_groups(gait, self.legs)
-        model = actuator_model(actuator, range, dof, steps, lift_pulse)
-        self.lift_pulse = int(lift_pulse)
-        self.actuator = model
-        stride_rule(self.actuator.contact[0], dof, knee_reset, swing, forced_reset)
-        self.knee_reset, self.swing, self.forced_reset = knee_reset, swing, bool(forced_reset)
-        self.sensors = sensor_names(sensors)
-        self.actuator_name, self.range, self.dof, self.steps = actuator, range, dof, steps
-        self.n_actuators = len(self.legs) * dof
+    params_type: type[LeggedParams] = LeggedParams
+    """The dataclass of the body's settings (``legged/params.py``): their defaults and checks."""
+
+    def __init__(self, params: LeggedParams | None = None, **settings: Any) -> None:
+        """The body of ``params`` (or of the keyword ``settings``, checked by ``params_type``), 5.4."""
+        if params is not None and settings:
+            raise TypeError(f"body {self.name!r}: give its params or its settings, not both")
+        p = params if params is not None else self.params_type(**settings)
+        self.params = p
+        self.legs = p.legs
+        self.gait_name, self.groups = p.groups()
+        self.lift_pulse = p.lift_pulse
+        self.actuator = p.model()
+        self.knee_reset, self.swing, self.forced_reset = p.knee_reset, p.swing, p.forced_reset
+        self.sensors = p.sensors
+        self.actuator_name, self.range, self.dof, self.steps = p.actuator, p.range, p.dof, p.steps
+        self.n_actuators = len(self.legs) * self.dof
         self.n_sensors = len(self.legs) * len(self.sensors)
         self.stepwise = bool(self.sensors)  # closed loop: the network hears its hips (legged_episode)
         self._index_groups()
-        check_max_fitness(max_fitness, self.gait_name, self.groups)
-        self._max = max_fitness
+        self._max = p.max_fitness
 
     def _index_groups(self) -> None:
         """Each leg's group, each group's legs, and the counts the distance is divided by (5.4)."""
@@ -297,21 +277,27 @@ class LeggedBody(Body):
 
 
 class Biped(LeggedBody):
-    """Two legs, walking gait unless told otherwise (thesis 5.4, 6.2)."""
+    """Two legs, walking gait unless told otherwise (thesis 5.4, 6.2): ``LeggedParams``' defaults."""
 
     name = "biped"
 
-    def __init__(self, *, legs: list[str] | int = 2, gait: str | list[list[str]] = "walk", **kw) -> None:
-        super().__init__(legs=legs, gait=gait, **kw)
-
 
 class Quadruped(LeggedBody):
-    """Four legs FL, FR, RL, RR, trot unless told otherwise (thesis 6.3, 7.3, C)."""
+    """Four legs FL, FR, RL, RR, trot unless told otherwise (thesis 6.3, 7.3, C): ``QuadrupedParams``."""
 
     name = "quadruped"
-
-    def __init__(self, *, legs: list[str] | int = 4, gait: str | list[list[str]] = "trot", **kw) -> None:
-        super().__init__(legs=legs, gait=gait, **kw)
+    params_type = QuadrupedParams
 
 
-__all__ = ["ACTUATORS", "GAITS", "LEGS", "Actuator", "Biped", "LeggedBody", "Quadruped", "walk_max_fitness"]
+__all__ = [
+    "ACTUATORS",
+    "GAITS",
+    "LEGS",
+    "Actuator",
+    "Biped",
+    "LeggedBody",
+    "LeggedParams",
+    "Quadruped",
+    "QuadrupedParams",
+    "walk_max_fitness",
+]

@@ -73,15 +73,13 @@ def gait_groups(gait: str | list[list[str]], legs: tuple[str, ...]) -> tuple[str
     return name, groups
 
 
-def actuator_model(actuator: int, range_: int, dof: int, steps: int, lift_pulse: int) -> Actuator:
-    """The actuator model ``actuator``, ``range`` (5.4), checked with ``dof``, ``steps`` and ``lift_pulse`` (7.3)."""
+def actuator_model(actuator: int, range_: int, dof: int, lift_pulse: int) -> Actuator:
+    """The actuator model ``actuator``, ``range`` (5.4), checked with ``dof`` and ``lift_pulse`` (7.3)."""
     if (actuator, range_) not in ACTUATORS:
         known = ", ".join(f"actuator={a} range={r}" for a, r in ACTUATORS)
         raise ValueError(f"unknown actuator model actuator={actuator} range={range_}; expected one of: {known}")
     if dof not in (1, 2):
         raise ValueError(f"dof={dof}: expected 1 (active hip, passive knee) or 2 (active hip and lift)")
-    if steps < 1:
-        raise ValueError(f"steps must be >= 1, got {steps}")
     if lift_pulse not in (0, 1):
         raise ValueError(
             f"lift_pulse={lift_pulse}: expected 1 (a +1 pulse lifts the foot, the biped of 7.3) "

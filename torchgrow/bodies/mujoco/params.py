@@ -9,16 +9,12 @@ what differs from it, and the bodies are built from it (``PhysicsLegged``).  Whi
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
 
 from torchgrow.bodies.mujoco.terrain import TerrainPlan
+from torchgrow.bodies.params import STEPS, check_steps, whole
 
 SENSORS = ("hip", "contact", "tilt")
 """What a physics body can feed its network: hip angles, feet touching, the torso's tilt against gravity."""
-
-
-def _whole(value: Any) -> bool:
-    return isinstance(value, int) and not isinstance(value, bool)
 
 
 @dataclass(frozen=True)
@@ -31,8 +27,8 @@ class PhysicsParams:
     """Radians either side of hanging straight down that the counter spans."""
     dof: int = 1
     """1: active hip and passive knee; 2: and a lift servo per leg (7.3)."""
-    steps: int = 500
-    """Network steps an episode lasts (500 x 0.01 s = 5 s)."""
+    steps: int = STEPS
+    """Network steps an episode lasts (``bodies.params.STEPS``: 500 x 0.01 s = 5 s)."""
     substeps: int = 5
     """Physics steps (0.002 s) per network step."""
     sensors: tuple[str, ...] = ()
@@ -53,12 +49,11 @@ class PhysicsParams:
     """The terrain seeds a drawn copy stands on (an evaluator's actor rebuilding it); not a config key."""
 
     def __post_init__(self) -> None:
-        if not _whole(self.positions) or self.positions < 2:
+        if not whole(self.positions) or self.positions < 2:
             raise ValueError(f"positions={self.positions!r}: expected an integer >= 2 (the thesis' actuators: 50, 180)")
         if not 0.05 <= self.hip_range <= 1.2:
             raise ValueError(f"hip_range={self.hip_range}: expected radians in [0.05, 1.2]")
-        if self.steps < 1:
-            raise ValueError(f"steps must be >= 1, got {self.steps}")
+        check_steps(self.steps)
         if self.substeps < 1:
             raise ValueError(f"substeps={self.substeps}: expected an integer >= 1 (physics steps per network step)")
         if self.threads < 0:
@@ -67,9 +62,9 @@ class PhysicsParams:
             raise ValueError(
                 f"lift_pulse={self.lift_pulse}: expected 1 (a fired output lifts the leg) or 0 (a silent one)"
             )
-        if not _whole(self.lift_positions) or self.lift_positions < 1:
+        if not whole(self.lift_positions) or self.lift_positions < 1:
             raise ValueError(f"lift_positions={self.lift_positions!r}: expected an integer >= 1 (steps to a full lift)")
-        if not _whole(self.slew) or not 1 <= self.slew <= self.positions:
+        if not whole(self.slew) or not 1 <= self.slew <= self.positions:
             raise ValueError(
                 f"slew={self.slew!r}: expected an integer in [1, positions={self.positions}] (positions a step)"
             )
