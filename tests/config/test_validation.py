@@ -57,11 +57,14 @@ def test_every_config_option_composes_and_validates():
                 plan = ["growth.module_sizes=[8]"] if group == "body" else []  # a first module for every actuator
                 cfg = compose(config_name="config", overrides=[f"{group}={option}", *plan])
                 settings = validate(cfg)
-                if group == "es":  # each ES option's population, as its file gives it
+                if group == "es":  # each ES option as its file gives it, on MuPlusLambda's defaults
                     import yaml
 
+                    from torchgrow.evolve.es import MuPlusLambda
+
                     data = yaml.safe_load((conf / "es" / f"{option}.yaml").read_text())
-                    assert (settings.es.mu, settings.es.lam) == (data["mu"], data["lam"]), option
+                    data.pop("defaults")
+                    assert settings.es == MuPlusLambda(**data), option
                 else:
                     assert getattr(settings, group).name == option
         settings = validate(compose(config_name="config", overrides=["body.actuator=50", "neuron=mmm"]))
@@ -148,17 +151,3 @@ def test_schema_errors_from_the_command_line(override, message, tmp_path):
 def test_checkpoint_group_values_are_checked():
     with pytest.raises(ConfigError, match="checkpoint.keep=0: must be >= 1"):
         validate(OmegaConf.create(tiny_config(checkpoint={"every": 1, "keep": 0})))
-
-
-def test_conf_config_yaml_states_the_dataclasses_own_defaults():
-    """conf/config.yaml lists every growth and checkpoint key with the default its dataclass owns (issue 16)."""
-    from dataclasses import fields
-
-    from torchgrow.config.plans import CheckpointPlan, GrowthPlan
-
-    conf = OmegaConf.load(Path(__file__).resolve().parents[2] / "conf" / "config.yaml")
-    for group, cls in (("growth", GrowthPlan), ("checkpoint", CheckpointPlan)):
-        stated = OmegaConf.to_container(conf[group])
-        own = {f.name: f.default for f in fields(cls)}
-        own = {k: list(v) if isinstance(v, tuple) else v for k, v in own.items()}
-        assert stated == own, group

@@ -65,7 +65,7 @@ def test_defaults_are_the_thesis_values():
     ],
 )
 def test_invalid_hyper_parameters_raise(kwargs):
-    with pytest.raises(ValueError, match=next(iter(kwargs)).replace("lam", "lambda")):
+    with pytest.raises(ValueError, match=rf"^es\.{next(iter(kwargs))}="):  # the config key, as validate reports it
         MuPlusLambda(**kwargs)
 
 
