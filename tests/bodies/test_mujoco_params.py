@@ -12,12 +12,13 @@ import yaml
 pytest.importorskip("mujoco")
 
 from torchgrow.bodies import registry
-from torchgrow.bodies.mujoco.body import PhysicsLegged
-from torchgrow.bodies.mujoco.params import PhysicsParams
+from torchgrow.bodies.mujoco.body import MujocoBiped, PhysicsLegged
+from torchgrow.bodies.mujoco.params import MudskipperParams, PhysicsParams
 from torchgrow.config.schema import body_schema
 
 CONF = Path(__file__).resolve().parents[2] / "conf" / "body"
 BAD = {
+    "dof": 3,
     "positions": 1,
     "hip_range": 2.0,
     "steps": 0,
@@ -50,8 +51,9 @@ def test_the_schema_is_the_params_defaults_and_the_yaml_sets_only_what_differs()
                 list(expected) if isinstance(expected, tuple) else expected
             ), f.name
     assert not hasattr(schema, "terrains")  # a drawn copy's rebuild record, not a config key
+    assert registry.PARAMS["mujoco_quadruped"] is PhysicsParams
+    assert registry.PARAMS["mujoco_biped"] is MudskipperParams
     for name in ("mujoco_quadruped", "mujoco_biped"):
-        assert registry.PARAMS[name] is PhysicsParams
         data = yaml.safe_load((CONF / f"{name}.yaml").read_text())
         same = [k for k, v in data.items() if k in {f.name for f in _config_fields()} and v == getattr(defaults, k)]
         assert not same, f"{name}.yaml repeats the defaults of {same}"
@@ -70,3 +72,11 @@ def test_each_setting_is_checked_by_the_params_naming_it(key):
         PhysicsParams(**{key: BAD[key]})
     source = inspect.getsource(PhysicsLegged.__init__)
     assert f'f"{key}=' not in source  # checked once, in params.py
+
+
+def test_the_mudskipper_takes_one_dof_in_its_params():
+    with pytest.raises(ValueError, match="dof=2: expected 1 "):
+        MudskipperParams(dof=2)
+    with pytest.raises(ValueError, match="dof=2: expected 1 "):  # given the quadruped's params, checked as its own
+        MujocoBiped(PhysicsParams(dof=2))
+    assert type(MujocoBiped(PhysicsParams()).params) is MudskipperParams

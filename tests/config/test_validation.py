@@ -44,7 +44,6 @@ def test_bad_values_name_key_value_and_range(key, value, message):
 
 def test_every_config_option_composes_and_validates():
     """Smoke test of every option of every group in conf/ through Hydra's compose API."""
-    from pathlib import Path
 
     from hydra import compose, initialize_config_dir
 
@@ -90,7 +89,6 @@ def test_every_config_option_composes_and_validates():
     ],
 )
 def test_a_plan_the_body_cannot_grow_is_refused_by_validate(overrides, message):
-    from pathlib import Path
 
     from hydra import compose, initialize_config_dir
 
@@ -122,7 +120,6 @@ def test_a_single_number_starts_every_neuron_there():
 def test_schema_errors_from_the_command_line(override, message, tmp_path):
     import subprocess
     import sys
-    from pathlib import Path
 
     root = Path(__file__).resolve().parents[2]
     proc = subprocess.run(

@@ -31,6 +31,7 @@ import torch
 
 from torchgrow.bodies import Biped, PhysicsLegged, make_body
 from torchgrow.bodies.mujoco.actuator import PulseActuators
+from torchgrow.bodies.params import STEPS
 from torchgrow.engine import evaluate, simulate
 from torchgrow.evolve.es import MuPlusLambda
 from torchgrow.evolve.genome import Candidates, GenomeSpec, Population
@@ -133,7 +134,7 @@ def neat_fitness(spec: GenomeSpec, pop: Population, index: int, body: Biped) -> 
 
 
 def bench(
-    size: int, candidates: int, py_candidates: int, repeats: int, *, neat_candidates: int = 14, steps: int = 500
+    size: int, candidates: int, py_candidates: int, repeats: int, *, neat_candidates: int = 14, steps: int = STEPS
 ) -> dict:
     """Time the engine, the Python reference and neat-python on one biped network size."""
     spec, pop = build(PLANS[size], candidates, seed=size)
@@ -168,7 +169,7 @@ def bench(
     }
 
 
-def physics_body(steps: int = 500, threads: int = 2) -> PhysicsLegged:
+def physics_body(steps: int = STEPS, threads: int = 2) -> PhysicsLegged:
     """The benchmark's physics body: ``mujoco_quadruped``, dof 1, its default substeps."""
     return make_body(PHYSICS_BODY, dof=1, steps=steps, threads=threads)
 
@@ -201,7 +202,7 @@ def raw_physics(model: Any, ctrl: np.ndarray, substeps: int, threads: int) -> tu
     return seconds, qpos[:, 0] - x0
 
 
-def bench_physics(size: int, candidates: int, repeats: int, *, steps: int = 500, threads: int = 2) -> dict:
+def bench_physics(size: int, candidates: int, repeats: int, *, steps: int = STEPS, threads: int = 2) -> dict:
     """Time a closed-loop generation on the physics body and the raw physics of the same controls, alternately."""
     body = physics_body(steps, threads)
     spec, pop = build(PHYSICS_PLANS[size], candidates, seed=size, n_actuators=body.n_actuators)
@@ -240,7 +241,7 @@ def run(
     python_candidates: int = 14,
     neat_candidates: int = 14,
     repeats: int = 5,
-    steps: int = 500,
+    steps: int = STEPS,
     physics: bool = True,
     threads: int = 2,
     physics_repeats: int = 3,

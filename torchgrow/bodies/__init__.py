@@ -17,7 +17,7 @@ from torchgrow.bodies.legged.body import (
 from torchgrow.bodies.legged.params import LeggedParams, QuadrupedParams
 from torchgrow.bodies.legged.stride import StrideRule, gait_max_fitness
 from torchgrow.bodies.mujoco import MujocoBiped, MujocoQuadruped, PhysicsLegged
-from torchgrow.bodies.mujoco.params import PhysicsParams
+from torchgrow.bodies.mujoco.params import MudskipperParams, PhysicsParams
 from torchgrow.bodies.registry import (
     BODIES,
     ENTRY_POINTS,
@@ -38,7 +38,7 @@ register_body("legged", LeggedBody, LeggedParams)
 register_body("vision", VisionBody, VisionParams)
 register_body("dual_gait", DualGaitBody, DualGaitParams)
 register_body("mujoco_quadruped", MujocoQuadruped, PhysicsParams)
-register_body("mujoco_biped", MujocoBiped, PhysicsParams)
+register_body("mujoco_biped", MujocoBiped, MudskipperParams)
 register_body("integration", IntegrationBody, IntegrationParams)
 # torchgrow.growth.parts registers "integration" again with a factory that makes parts of network files and
 # dicts with the engine (8.3); here its networks, where given, must be parts already
@@ -59,6 +59,7 @@ __all__ = [
     "DualGaitBody",
     "DualGaitParams",
     "Episode",
+    "MudskipperParams",
     "MujocoBiped",
     "MujocoQuadruped",
     "PhysicsLegged",

@@ -64,8 +64,10 @@ class IntegrationParams:
 
     def __post_init__(self) -> None:
         gaits, select_patterns = tuple(map(str, self.gaits)), tuple(map(str, self.select_patterns))
-        if len(gaits) < 2 or len(set(gaits)) != len(gaits) or self.select in gaits:
+        if len(gaits) < 2 or len(set(gaits)) != len(gaits):
             raise ValueError(f"gaits={list(gaits)}: expected two or more distinct names, none of them {self.select!r}")
+        if not isinstance(self.select, str) or self.select in gaits:
+            raise ValueError(f"select={self.select!r}: expected the name of a vision network, none of gaits {gaits}")
         if len(select_patterns) != len(gaits):
             raise ValueError(f"select_patterns={list(select_patterns)}: expected one vision pattern per gait {gaits}")
         check_steps(self.steps)

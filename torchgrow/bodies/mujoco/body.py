@@ -51,7 +51,7 @@ from __future__ import annotations
 
 import copy
 import os
-from dataclasses import replace
+from dataclasses import fields, replace
 from typing import Any
 
 import numpy as np
@@ -60,7 +60,7 @@ import torch
 from torchgrow.bodies.base import Body
 from torchgrow.bodies.mujoco.episode import FLIP_COS, PhysicsEpisode
 from torchgrow.bodies.mujoco.model import ModelSpec, biped_spec, build, leg_reach, quadruped_spec
-from torchgrow.bodies.mujoco.params import SENSORS, PhysicsParams
+from torchgrow.bodies.mujoco.params import SENSORS, MudskipperParams, PhysicsParams
 from torchgrow.bodies.mujoco.strokes import MIN_STROKES, STRIDE_SHARE, power_strokes
 from torchgrow.bodies.mujoco.terrain import gravity, half_height, slope_of, tile_names, tile_tops
 
@@ -88,7 +88,8 @@ class PhysicsLegged(Body):
     name = "physics"
     stepwise = True
     spec_of = staticmethod(quadruped_spec)
-    dofs: tuple[int, ...] = (1, 2)
+    params_type: type[PhysicsParams] = PhysicsParams
+    """The dataclass of the body's settings (``params.py``): their defaults and checks, the dof it takes."""
 
     def __init__(self, params: PhysicsParams | None = None, **settings: Any) -> None:
         """The body of ``params`` (or of the keyword ``settings``, checked by ``PhysicsParams``)."""
@@ -96,10 +97,9 @@ class PhysicsLegged(Body):
             raise TypeError(f"body {self.name!r}: give its params or its settings, not both")
         if not mujoco_available():
             raise ValueError(NEEDS)
-        p = params if params is not None else PhysicsParams(**settings)
-        if p.dof not in self.dofs:
-            allowed = " or ".join(map(str, self.dofs))
-            raise ValueError(f"dof={p.dof}: body {self.name!r} takes {allowed} (1: hip + passive knee; 2: + lift)")
+        p = params if params is not None else self.params_type(**settings)
+        if type(p) is not self.params_type:  # checked again as this body's params (the mudskipper's dof)
+            p = self.params_type(**{f.name: getattr(p, f.name) for f in fields(p)})
         self.params = p
         self.positions, self.hip_range, self.dof = p.positions, p.hip_range, p.dof
         self.steps, self.substeps, self.threads, self.lift_pulse = p.steps, p.substeps, p.threads, p.lift_pulse
@@ -321,7 +321,7 @@ class MujocoBiped(PhysicsLegged):
 
     name = "mujoco_biped"
     spec_of = staticmethod(biped_spec)
-    dofs = (1,)
+    params_type = MudskipperParams
 
 
 __all__ = [

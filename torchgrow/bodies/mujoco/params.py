@@ -3,12 +3,13 @@
 One place: the Hydra schema of the physics bodies is derived from ``PhysicsParams``
 (``torchgrow.config.schema``), their YAML files (``conf/body/mujoco_*.yaml``) set only
 what differs from it, and the bodies are built from it (``PhysicsLegged``).  Which
-``dof`` a body takes is the body's own (the mudskipper has one).
+``dof`` a body takes is its params' ``dofs``: the mudskipper's ``MudskipperParams`` has one.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 from torchgrow.bodies.mujoco.terrain import TerrainPlan
 from torchgrow.bodies.params import STEPS, check_steps, whole
@@ -48,7 +49,13 @@ class PhysicsParams:
     terrains: tuple[int, ...] | None = field(default=None, metadata={"config": False})
     """The terrain seeds a drawn copy stands on (an evaluator's actor rebuilding it); not a config key."""
 
+    dofs: ClassVar[tuple[int, ...]] = (1, 2)
+    """The ``dof`` values the body takes (1: hip + passive knee; 2: + a lift servo per leg, 7.3)."""
+
     def __post_init__(self) -> None:
+        if self.dof not in self.dofs:
+            allowed = " or ".join(map(str, self.dofs))
+            raise ValueError(f"dof={self.dof!r}: expected {allowed} (1: hip + passive knee; 2: + a lift servo per leg)")
         if not whole(self.positions) or self.positions < 2:
             raise ValueError(f"positions={self.positions!r}: expected an integer >= 2 (the thesis' actuators: 50, 180)")
         if not 0.05 <= self.hip_range <= 1.2:
@@ -87,3 +94,10 @@ class PhysicsParams:
             ("terrains", terrains),
         ):
             object.__setattr__(self, name, value)
+
+
+@dataclass(frozen=True)
+class MudskipperParams(PhysicsParams):
+    """``body=mujoco_biped``: the mudskipper (5.4) has one active DOF per leg, the hip; else ``PhysicsParams``."""
+
+    dofs: ClassVar[tuple[int, ...]] = (1,)
