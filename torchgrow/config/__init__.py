@@ -2,7 +2,9 @@
 
 * ``tree``: where the config tree (``conf/``) is, installed or in a checkout;
 * ``plans``: ``GrowthPlan`` (module sizes, plateau, restarts) and ``CheckpointPlan``;
-* ``schema``: the structured configs Hydra composes against;
+* ``flags``: ``RunFlags``, the top-level ``seed``, ``device``, ``quiet``, ``film``, ``resume``;
+* ``checks``: the value checks those dataclasses share;
+* ``schema``: the structured configs Hydra composes against, derived from the dataclasses;
 * ``settings``: ``Settings`` and ``Stage``, what a validated run is;
 * ``validation``: ``validate``, config to ``Settings``, every range checked.
 """
