@@ -22,8 +22,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
-from torchgrow.baselines.tables import by_method  # noqa: E402
 from torchgrow.baselines.result import REACHED_SHARE, BaselineResult  # noqa: E402
+from torchgrow.baselines.tables import by_method  # noqa: E402
 
 
 def best_on_grid(curve: Sequence[tuple[int, float]], grid: np.ndarray) -> np.ndarray:
