@@ -18,7 +18,7 @@ import statistics
 from pathlib import Path
 
 from torchgrow.baselines.task import load_task
-from torchgrow.bodies import make_body
+from torchgrow.bodies import body_film, make_body
 from torchgrow.engine import simulate_network
 from torchgrow.network.file import load_network
 from torchgrow.network.neurons import FIRING_LEVEL
@@ -46,7 +46,7 @@ def film(network_file: Path, png: Path) -> str | None:
     body = make_body(data["body"]["name"], **data["body"]["settings"])
     sim = simulate_network(net, body)
     fire = sim.outputs[:, 0][:, list(net.outputs)] > FIRING_LEVEL
-    return body.film(fire, png, png.with_suffix(".gif"), title=f"{network_file.parent.name}: {net.module_sizes}")
+    return body_film(body, fire, png, png.with_suffix(".gif"), title=f"{network_file.parent.name}: {net.module_sizes}")
 
 
 def task_of(compare: Path) -> str:

@@ -22,7 +22,8 @@ from typing import Any
 
 import torch
 
-from torchgrow.bodies.base import Body, Episode, pool_episodes
+from torchgrow.bodies.base import Body, Curriculum, Episode, pool_episodes
+from torchgrow.bodies.present import body_report
 from torchgrow.evolve.genome import Candidates, GenomeSpec, Population
 from torchgrow.network.modular import ModularNetwork
 from torchgrow.network.neurons import FIRING_LEVEL, NeuronModel
@@ -45,9 +46,9 @@ class Simulation:
     extras: dict[str, torch.Tensor] = field(default_factory=dict)
 
     def report(self, body: Body, index: int = 0) -> dict[str, Any]:
-        """The body's measurements of candidate ``index`` (``Body.report``): its gait, or {}."""
+        """The body's measurements of candidate ``index`` (``body_report``): its gait, or {}."""
         one = {k: v[index : index + 1] for k, v in self.extras.items()}
-        return body.report(self.positions[:, index], one)
+        return body_report(body, self.positions[:, index], one)
 
 
 def _output_selector(outputs: list[int]) -> slice | list[int]:
@@ -66,7 +67,7 @@ def _sweep_steps(
     state: tuple[torch.Tensor, ...],
     sweep: tuple[tuple[int, int], ...],
 ) -> None:
-    """Time steps that update the modules one after another (``Body.sweep``, thesis 8.2).
+    """Time steps that update the modules one after another (``Curriculum.sweep``, thesis 8.2).
 
     Each module hears the sensors of this step, the current output of every
     module updated before it in ``sweep`` and the previous output of the others
@@ -207,8 +208,10 @@ def simulate(cand: Candidates, model: NeuronModel, body: Body, *, steps: int | N
         roll = pool_episodes(episode.finish(), k)
     else:
         sensors = body.sensor_inputs(p, device=cand.w_n.device, dtype=cand.w_n.dtype)
-        sweep = (cand.sweep or None) if body.sweep else None
-        outputs = run_network(cand, model, steps, sensors, patterns=body.n_patterns, sweep=sweep)
+        staged = isinstance(body, Curriculum)
+        sweep = (cand.sweep or None) if staged and body.sweep else None
+        patterns = body.n_patterns if staged else 0
+        outputs = run_network(cand, model, steps, sensors, patterns=patterns, sweep=sweep)
         roll = body.rollout(outputs[..., _output_selector(cand.outputs)] > FIRING_LEVEL)
     finite = torch.isfinite(roll.fitness)
     if not bool(finite.all()):

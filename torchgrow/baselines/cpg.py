@@ -89,7 +89,7 @@ from torchgrow.baselines.controller import OpenLoop
 from torchgrow.baselines.ground import Draws
 from torchgrow.baselines.result import BaselineResult, Recorder
 from torchgrow.baselines.task import Task
-from torchgrow.bodies.base import Body
+from torchgrow.bodies.base import Body, Curriculum
 from torchgrow.engine import FitnessError
 
 PERIOD_STEPS = (0.5, 4.0)
@@ -133,15 +133,15 @@ class Layout:
 
 def unsupported(body: Body) -> str | None:
     """Why the CPG cannot drive ``body``, or None when it can."""
-    legs = len(body.legs)
+    legs = 0 if body.legs is None else len(body.legs.names)
     if not legs:
         return f"body {body.name!r} has no legs: the CPG drives one oscillator per leg"
-    if body.n_patterns or body.parts:
+    if isinstance(body, Curriculum) and (body.n_patterns or body.parts):
         return f"body {body.name!r} has input patterns or parts: the CPG is one open-loop gait"
     if body.n_actuators not in (legs, 2 * legs):
         return f"body {body.name!r} has {body.n_actuators} actuators for {legs} legs: expected hips (and lifts)"
-    if not body.full_range():
-        return f"body {body.name!r} names no actuator positions (full_range)"
+    if not body.legs.full_range:
+        return f"body {body.name!r} names no actuator positions (LegLayout.full_range)"
     return None
 
 
@@ -153,15 +153,16 @@ def layout(body: Body) -> Layout:
     why = unsupported(body)
     if why:
         raise ValueError(f"method 'cpg': {why}")
-    legs = len(body.legs)
+    assert body.legs is not None  # unsupported() said so
+    legs = len(body.legs.names)
     slew = int(body.describe().get("slew", 1))
     if slew < 1:
         raise ValueError(f"method 'cpg': body {body.name!r} has slew {slew}: expected >= 1 position a step")
     return Layout(
         legs=legs,
-        positions=int(body.full_range() or 0),
+        positions=int(body.legs.full_range or 0),
         lifts=body.n_actuators == 2 * legs,
-        lift_pulse=int(body.lift_pulse),
+        lift_pulse=int(body.legs.lift_pulse),
         seconds_per_step=float(body.seconds_per_step or STEP_SECONDS),
         steps=body.steps,
         slew=slew,

@@ -49,7 +49,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 from torchgrow.baselines.ground import Ground, ground_of
-from torchgrow.bodies import Body
+from torchgrow.bodies import Body, Curriculum
 from torchgrow.config.settings import Stage
 from torchgrow.config.tree import config_dir
 from torchgrow.config.validation import ConfigError, Settings, validate
@@ -188,7 +188,7 @@ def load_task(name: str, *, overrides: list[str] | None = None) -> Task:
     if len(settings.stages) == 1:
         return Task(name, settings)
     last = settings.stages[-1]
-    if last.body.parts:
+    if isinstance(last.body, Curriculum) and last.body.parts:
         why = "is built on earlier stages' networks (8.3); no peer runs on it alone"
         raise ConfigError(f"task={name!r}: its last stage {last.name!r} {why}")
     return Task(name, settings.for_stage(len(settings.stages) - 1), curriculum=settings)

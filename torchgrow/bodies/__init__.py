@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
-from torchgrow.bodies.base import Body, Episode, Rollout
+from torchgrow.bodies.base import Body, Curriculum, Episode, Rollout
 from torchgrow.bodies.dual import DualGaitBody
 from torchgrow.bodies.integration import IntegrationBody
+from torchgrow.bodies.layout import LegLayout
 from torchgrow.bodies.legged.body import (
     ACTUATORS,
     GAITS,
@@ -17,6 +18,7 @@ from torchgrow.bodies.legged.body import (
 from torchgrow.bodies.legged.stride import StrideRule, gait_max_fitness
 from torchgrow.bodies.mujoco import MujocoBiped, MujocoQuadruped, PhysicsLegged
 from torchgrow.bodies.mujoco.params import PhysicsParams
+from torchgrow.bodies.present import body_film, body_report, has_scene
 from torchgrow.bodies.registry import (
     BODIES,
     ENTRY_POINTS,
@@ -55,8 +57,10 @@ __all__ = [
     "Actuator",
     "Biped",
     "Body",
+    "Curriculum",
     "DualGaitBody",
     "Episode",
+    "LegLayout",
     "MujocoBiped",
     "MujocoQuadruped",
     "PhysicsLegged",
@@ -67,8 +71,11 @@ __all__ = [
     "VisionBody",
     "gait_max_fitness",
     "StrideRule",
+    "body_film",
     "body_keys",
     "body_names",
+    "body_report",
+    "has_scene",
     "is_body",
     "make_body",
     "register_body",

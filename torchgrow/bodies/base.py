@@ -1,43 +1,19 @@
 """The batched body protocol every robot and environment follows (thesis 5.4, 5.5).
 
-The thesis' controllers are open loop: the gait networks are self-oscillating
-(6.5: "generating an output without an input signal") and the vision and switch
-inputs are fixed patterns, not read back from the body.  A body therefore gives
-its sensor inputs for a whole evaluation up front and scores the whole sequence
-of actuator commands at once:
+A ``Body`` is its identity (``name``, ``describe``, ``settings``, ``params``),
+its interface (``n_actuators``, ``n_sensors``, ``steps``, ``max_fitness``) and
+its simulation: open loop, ``sensor_inputs(P)`` (T, P, S) up front and
+``rollout(fire)`` of the whole bool command sequence (T, P, A) -> ``Rollout``;
+or closed loop (``stepwise``), ``start(P)`` -> an ``Episode`` stepped one network
+step at a time (the base class's ``rollout`` replays commands through it).
+``vary`` and ``episodes`` draw the environments of a generation (5.5).
 
-* ``sensor_inputs(batch)`` -> (T, P, n_sensors) tensor, or None without sensors;
-* ``rollout(fire)`` with ``fire`` a bool (T, P, n_actuators) tensor (True = the
-  output fired, 5.4) -> ``Rollout(fitness (P,), positions (T, P, n_joints))``;
-* ``max_fitness``: the largest fitness the body allows over ``steps`` steps.
-
-Every tensor is batch first after the time dimension; P copies are independent.
-
-Two optional traits, both off for the legged bodies:
-
-* ``n_patterns`` K > 0: every candidate is evaluated on K input patterns, each an
-  independent evaluation with fresh state (8.2's visual patterns, 7.5's switch
-  positions).  The patterns are one more batch dimension: sensors are
-  (T, P, K, n_sensors), commands (T, P, K, n_actuators).
-* ``sweep``: within a time step the modules are updated one after another in the
-  order signals flow (``ModularNetwork.sweep_order``), each hearing the current
-  output of the modules updated before it, instead of all neurons at once.  A
-  1-step evaluation (8.2) needs it: synchronously, only the module that hears
-  the sensors could reach the outputs within the step.
-
-Closed-loop bodies (``stepwise``, the physics bodies of ``torchgrow.bodies.mujoco``)
-are stepped instead: ``start(batch)`` gives an ``Episode`` whose ``sensors``
-(P, n_sensors) the network hears at its first step; then the engine alternates
-one batched network step and ``Episode.step(fire)`` (P, n_actuators) bool, which
-advances the body and returns the sensors of the next step, and
-``Episode.finish()`` gives the ``Rollout``.  ``Episode.done`` (P,) marks the
-copies whose episode has ended: they stop scoring, and the engine stops once
-all are done.  ``rollout(fire)`` of such a body (the base class's) plays a
-whole command sequence through an episode, open loop.
-
-A body may also change with the growth of a stage (``for_module``: 8.2's patterns
-are presented one more per module) or be built on the networks of earlier
-stages (``parts`` and ``bind``: 8.3's integration).
+``legs`` is an optional ``LegLayout`` (``layout.py``) that figures and reports
+read; films and reports dispatch on the body's class (``present.py``), figures
+in ``torchgrow.figures``.  ``Curriculum`` is the optional trait of a body whose
+evaluation has patterns (``n_patterns``), sweeps the modules (``sweep``), grows
+with the stage (``for_module``) or is built on earlier networks (``parts``,
+``bind``): 8.2, 8.3, 7.5.  The protocol in full: docs/architecture.md.
 """
 
 from __future__ import annotations
@@ -49,6 +25,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import torch
+
+from torchgrow.bodies.layout import LegLayout
 
 
 @dataclass(frozen=True)
@@ -67,7 +45,7 @@ class Rollout:
 
 @dataclass(frozen=True)
 class Part:
-    """A frozen network of an earlier stage as a body built on it uses it (8.3's integration, ``Body.bind``).
+    """A frozen network of an earlier stage as a body built on it uses it (8.3's integration, ``Curriculum.bind``).
 
     ``play(body, steps)``: with a body, the positions (T, [K,] J) of the network's one
     simulation on it; with None, the outputs it fires (T, n_outputs) bool running
@@ -126,15 +104,9 @@ class Body(ABC):
     n_actuators: int = 0
     n_sensors: int = 0
     steps: int = 500
-    n_patterns: int = 0
-    sweep: bool = False
-    parts: tuple[str, ...] = ()
     stepwise: bool = False
-    legs: tuple[str, ...] = ()
-    groups: tuple[tuple[str, ...], ...] = ()
-    """The gait groups, legs that move in phase (5.4, 6.3): the leg traces' colours; none by default."""
-    lift_pulse: int = 1
-    """Bodies whose legs have a lift joint: the output level that lifts a foot (1 fired, 0 silent, 7.3)."""
+    legs: LegLayout | None = None
+    """The body's legs as figures and reports read them (5.4, 6.3), or None for a body without legs."""
     seconds_per_step: float | None = None
     """Simulated seconds per step for a body with a clock (physics), None for the step-counting bodies."""
     params: Any = None
@@ -181,40 +153,34 @@ class Body(ABC):
         """A closed-loop episode of ``batch`` copies (``stepwise`` bodies only)."""
         raise NotImplementedError(f"body {self.name!r} is open loop: it has no step-wise episode")
 
-    def leg_range(self) -> tuple[int, int] | None:
-        """The hip positions in which a foot pushes on the ground (the leg traces' band), or None."""
-        return None
-
-    def full_range(self) -> int | None:
-        """The largest hip position (the leg traces' scale), or None."""
-        return None
-
-    def figure(self, positions: torch.Tensor, title: str = "") -> Any:
-        """A figure of one candidate's positions drawn the body's own way, or None for the leg trace."""
-        return None
-
     def settings(self) -> dict[str, Any]:
         """The keyword arguments that rebuild this body (``make_body(name, **settings)``): its ``params``' fields."""
         if self.params is not None:
             return dataclasses.asdict(self.params)
         return {"steps": self.steps}
 
-    def film(self, fire: torch.Tensor, png: Any, gif: Any = None, *, title: str = "") -> str | None:
-        """Render one candidate's commands ``fire`` (T, n_actuators) as a filmstrip PNG (and GIF).
+    def describe(self) -> dict:
+        """A JSON-able description of the body (for summaries and network files)."""
+        return {"name": self.name, "n_actuators": self.n_actuators, "n_sensors": self.n_sensors, "steps": self.steps}
 
-        Returns None when written, else a one-line reason why not (a body with
-        no scene to render, or no OpenGL context); never raises for either.
-        """
-        return f"body {self.name!r} has no physics scene to render"
 
-    @property
-    def has_scene(self) -> bool:
-        """Whether the body can render a filmstrip: it overrides ``film`` (the physics bodies do)."""
-        return type(self).film is not Body.film
+class Curriculum(Body):
+    """The optional trait of a body whose task is staged or patterned (thesis 7.5, 8.2, 8.3).
 
-    def report(self, positions: torch.Tensor, extras: dict[str, torch.Tensor]) -> dict[str, Any]:
-        """Measurements of one candidate's episode for its summary (``positions`` (T, J)); none by default."""
-        return {}
+    A body without it has no patterns, no sweep, no parts and one body for every module:
+    the defaults here.  The engine and the growth loop ask ``isinstance(body, Curriculum)``.
+
+    * ``n_patterns`` K > 0: every candidate is evaluated on K input patterns, each an
+      independent evaluation with fresh state (8.2's visual patterns, 7.5's switch
+      positions): sensors (T, P, K, S), commands (T, P, K, A).
+    * ``sweep``: within a step the modules are updated one after another in the order
+      signals flow (``ModularNetwork.sweep_order``), as a 1-step evaluation needs (8.2).
+    * ``parts``: the stages whose frozen networks the body is built on (``bind``, 8.3).
+    """
+
+    n_patterns: int = 0
+    sweep: bool = False
+    parts: tuple[str, ...] = ()
 
     def for_module(self, best: float) -> Body:
         """The body the next module of a stage is evolved on, given the stage's best fitness so far.
@@ -231,7 +197,3 @@ class Body(ABC):
         """
         if self.parts:
             raise NotImplementedError(f"body {self.name!r} names parts {list(self.parts)} but cannot bind them")
-
-    def describe(self) -> dict:
-        """A JSON-able description of the body (for summaries and network files)."""
-        return {"name": self.name, "n_actuators": self.n_actuators, "n_sensors": self.n_sensors, "steps": self.steps}

@@ -22,15 +22,18 @@ from typing import Any
 
 import torch
 
-from torchgrow.bodies.base import Body, Rollout
+from torchgrow.bodies.base import Curriculum, Rollout
+from torchgrow.bodies.layout import LegLayout
 from torchgrow.bodies.legged.body import LeggedBody
 from torchgrow.bodies.legged.gait import combined_metrics
+from torchgrow.bodies.present import body_report
 
 
-class DualGaitBody(Body):
+class DualGaitBody(Curriculum):
     """Legs that must walk or jump as a switch input says (thesis 7.5)."""
 
     name = "dual_gait"
+    legs: LegLayout
 
     def __init__(
         self,
@@ -50,7 +53,9 @@ class DualGaitBody(Body):
             LeggedBody(legs=legs, gait=g, actuator=actuator, range=range, dof=dof, steps=steps) for g in gaits
         ]
         first = self.bodies[0]
-        self.legs, self.actuator, self.range, self.dof, self.steps = first.legs, first.actuator, range, dof, steps
+        self.actuator, self.range, self.dof, self.steps = first.actuator, range, dof, steps
+        # the legs without gait groups: each switch position has its own gait
+        self.legs = LegLayout(first.legs.names, leg_range=first.actuator.contact, full_range=first.actuator.positions)
         self.actuator_name = actuator
         self.n_actuators = first.n_actuators
         self.n_patterns = len(gaits)
@@ -73,18 +78,6 @@ class DualGaitBody(Body):
         extras = {key: torch.stack([r.extras[key] for r in rolls], 2) for key in keys}  # (P, T, K, legs)
         return Rollout(fitness, torch.stack([r.positions for r in rolls], 2), extras)
 
-    def report(self, positions: torch.Tensor, extras: dict[str, torch.Tensor]) -> dict[str, Any]:
-        """Each gait's strokes under its switch position, and the gaits together (7.5; ``combined_metrics``).
-
-        ``positions`` (T, K, legs): one candidate's hips in each of the K evaluations.
-        """
-        return combined_metrics(
-            {
-                gait: body.report(positions[:, k], {key: v[:, :, k] for key, v in extras.items()})
-                for k, (gait, body) in enumerate(zip(self.gaits, self.bodies, strict=True))
-            }
-        )
-
     def gait_fitness(self, fire: torch.Tensor) -> dict[str, torch.Tensor]:
         """Each gait's own fitness (P,) under its switch position (the per-gait table of 8.3)."""
         return {
@@ -102,7 +95,7 @@ class DualGaitBody(Body):
         lo, hi = self.actuator.contact
         return {
             **super().describe(),
-            "legs": list(self.legs),
+            "legs": list(self.legs.names),
             "gaits": list(self.gaits),
             "gait_max_fitness": {g: b.max_fitness for g, b in zip(self.gaits, self.bodies, strict=True)},
             "actuator": self.actuator_name,
@@ -114,10 +107,24 @@ class DualGaitBody(Body):
     def settings(self) -> dict[str, Any]:
         """The keyword arguments that rebuild this body."""
         return {
-            "legs": list(self.legs),
+            "legs": list(self.legs.names),
             "gaits": list(self.gaits),
             "actuator": self.actuator_name,
             "range": self.range,
             "dof": self.dof,
             "steps": self.steps,
         }
+
+
+@body_report.register(DualGaitBody)
+def dual_gait_report(body: DualGaitBody, positions: torch.Tensor, extras: dict[str, torch.Tensor]) -> dict[str, Any]:
+    """Each gait's strokes under its switch position, and the gaits together (7.5; ``combined_metrics``).
+
+    ``positions`` (T, K, legs): one candidate's hips in each of the K evaluations.
+    """
+    return combined_metrics(
+        {
+            gait: body_report(leg_body, positions[:, k], {key: v[:, :, k] for key, v in extras.items()})
+            for k, (gait, leg_body) in enumerate(zip(body.gaits, body.bodies, strict=True))
+        }
+    )

@@ -37,11 +37,11 @@ from typing import Any
 
 import torch
 
-from torchgrow.bodies.base import Body, Part, Rollout
+from torchgrow.bodies.base import Curriculum, Part, Rollout
 from torchgrow.bodies.vision import VisionBody
 
 
-class IntegrationBody(Body):
+class IntegrationBody(Curriculum):
     """A multiplexer test bench: the selected gait network's outputs must reach the outputs (thesis 8.3)."""
 
     name = "integration"

@@ -67,7 +67,7 @@ from typing import Any
 
 import torch
 
-from torchgrow.bodies.base import Body, Rollout
+from torchgrow.bodies.base import Curriculum, Rollout
 
 GRID = 5
 LEGS = ("FL", "FR", "RL", "RR")
@@ -153,7 +153,7 @@ def _parse(patterns: Any, grid: int) -> tuple[Pattern, ...]:
     return tuple(out)
 
 
-class VisionBody(Body):
+class VisionBody(Curriculum):
     """A pixel grid and its patterns, each to be answered by a leg pattern in 1 step (thesis 8.2)."""
 
     name = "vision"

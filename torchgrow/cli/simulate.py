@@ -26,7 +26,7 @@ import torch
 import yaml
 from matplotlib.figure import Figure
 
-from torchgrow.bodies import Body, body_keys, make_body, unknown_body
+from torchgrow.bodies import Body, body_film, body_keys, has_scene, make_body, unknown_body
 from torchgrow.engine import Simulation, simulate_network
 from torchgrow.figures import body_legs_figure, save_figure
 from torchgrow.network.file import NetworkFileError, load_network
@@ -155,11 +155,11 @@ def run(argv: list[str] | None = None, *, stream: TextIO | None = None) -> int:
         print(gait_line(gait), file=out)
     for name, fig in figures.items():
         print(f"{name}: {save_figure(fig, targets[name])}", file=out)
-    if body.has_scene and not args.no_film:  # a physics body: its filmstrip and GIF, rendered again
+    if has_scene(body) and not args.no_film:  # a physics body: its filmstrip and GIF, rendered again
         png = targets["legs"].with_name(targets["legs"].name.replace("_legs", "_film")) if "legs" in targets else None
         png = free_path(png or args.network_file.with_name(f"{args.network_file.stem}_film.png"))
         fire = sim.outputs[:, 0][:, list(network.outputs)] > FIRING_LEVEL
-        reason = body.film(fire, png, png.with_suffix(".gif"), title=title)
+        reason = body_film(body, fire, png, png.with_suffix(".gif"), title=title)
         said = f"film: {png} and {png.with_suffix('.gif').name}" if reason is None else f"no filmstrip: {reason}"
         print(said, file=out)
     return 0

@@ -14,7 +14,7 @@ from collections.abc import Sequence
 from dataclasses import fields
 from typing import Any
 
-from torchgrow.bodies.base import Body
+from torchgrow.bodies.base import Body, Curriculum
 from torchgrow.evaluator.address import check_reachable, host_port
 from torchgrow.evaluator.plan import EVALUATORS, EvaluatorPlan
 
@@ -37,7 +37,7 @@ def _count(key: str, value: Any) -> int:
 
 def _check_bodies(bodies: Sequence[Body]) -> None:
     for body in bodies:
-        if not body.stepwise or body.parts:
+        if not body.stepwise or (isinstance(body, Curriculum) and body.parts):
             raise ValueError(
                 f"evaluator.name='ray': body {body.name!r} is not a physics (stepwise) body; "
                 "evaluator=ray scores stepwise bodies only (use evaluator=local)"

@@ -4,8 +4,8 @@
 class: a figure that is drawn from a body's data registers here
 (``@body_figure.register``), so the bodies know nothing of the figures and the
 figures import the bodies, never the other way round.  A body registered
-nowhere falls back to its own ``Body.figure`` hook; None from either draws the
-leg trace (``body_legs_figure``).
+nowhere gets None: the leg trace (``body_legs_figure``), drawn from the body's
+``LegLayout`` where it has one.
 """
 
 from __future__ import annotations
@@ -18,6 +18,7 @@ from matplotlib.figure import Figure
 from torchgrow.bodies.base import Body
 from torchgrow.bodies.dual import DualGaitBody
 from torchgrow.bodies.integration import IntegrationBody
+from torchgrow.bodies.layout import LegLayout
 from torchgrow.bodies.vision import VisionBody
 from torchgrow.figures.legs import gait_panels_figure, leg_trace_figure
 from torchgrow.figures.relay import relay_figure
@@ -28,10 +29,9 @@ from torchgrow.figures.vision import vision_figure
 def body_figure(body: Body, positions: torch.Tensor, *, title: str = "") -> Figure | None:
     """The body's own figure of one candidate's positions, or None for the leg trace (5.4).
 
-    Dispatches on the class of ``body``; a body with no figure registered here
-    is asked its ``Body.figure`` hook.
+    Dispatches on the class of ``body``; a body with no figure registered here gets None.
     """
-    return body.figure(positions, title=title)
+    return None
 
 
 @body_figure.register(VisionBody)
@@ -49,9 +49,9 @@ def _dual_gait_body_figure(body: DualGaitBody, positions: torch.Tensor, *, title
     return gait_panels_figure(
         positions,
         [f"switch: {g}" for g in body.gaits],
-        contact=body.actuator.contact,
-        full_range=body.actuator.positions,
-        legs=body.legs,
+        contact=body.legs.leg_range,
+        full_range=body.legs.full_range,
+        legs=body.legs.names,
         title=title,
     )
 
@@ -65,22 +65,24 @@ def _integration_body_figure(body: IntegrationBody, positions: torch.Tensor, *, 
 def body_legs_figure(body: Body, positions: torch.Tensor, *, title: str = "") -> Figure:
     """The body's own figure of one candidate (``body_figure``), or ``leg_trace_figure`` with its band (5.4).
 
-    The traces are named by the body's legs and coloured by its gait groups (``Body.groups``).
+    The traces are named by the body's legs and coloured by its gait groups (``LegLayout``); a body
+    without legs (``Body.legs`` None) gets unnamed traces with no band.
     """
     own = body_figure(body, positions, title=title)
     if own is not None:
         return own
-    legs = list(body.legs)
+    layout = body.legs if body.legs is not None else LegLayout(())
+    legs = list(layout.names)
     named = len(legs) == positions.shape[-1]
     labels = [f"{leg} leg" for leg in legs] if named else None
     groups, names = None, None
-    if named and body.groups and all(leg in legs for group in body.groups for leg in group):
-        groups = [[legs.index(leg) for leg in group] for group in body.groups]
-        names = ["+".join(group) for group in body.groups]
+    if named and layout.groups:
+        groups = [[legs.index(leg) for leg in group] for group in layout.groups]
+        names = ["+".join(group) for group in layout.groups]
     return leg_trace_figure(
         positions,
-        contact=body.leg_range(),
-        full_range=body.full_range(),
+        contact=layout.leg_range,
+        full_range=layout.full_range,
         title=title,
         labels=labels,
         groups=groups,

@@ -30,6 +30,7 @@ from collections.abc import Sequence
 
 import torch
 
+from torchgrow.bodies.base import Curriculum
 from torchgrow.config.settings import Settings
 from torchgrow.evaluator import Scorer, open_evaluator
 from torchgrow.evolve.genome import GenomeSpec
@@ -90,7 +91,7 @@ def _begin(
         state, rng = resume
         generator.set_state(rng)
         stage = settings.stages[state.stage]
-        if stage.body.parts:
+        if isinstance(stage.body, Curriculum) and stage.body.parts:
             bind_parts(stage.body, state.parts)
         watch.stage_started(state.stage, stage)
         return state

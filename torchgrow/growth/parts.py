@@ -16,7 +16,7 @@ from typing import Any
 
 import torch
 
-from torchgrow.bodies.base import Body, Part
+from torchgrow.bodies.base import Body, Curriculum, Part
 from torchgrow.bodies.integration import IntegrationBody
 from torchgrow.bodies.registry import register_body
 from torchgrow.engine import network_candidates, run_network, simulate_network
@@ -48,7 +48,7 @@ def part_of(value: Any, name: str) -> Part:
     raise ValueError(f"networks.{name}={value!r}: expected a network file, a network dict or a network")
 
 
-def bind_parts(body: Body, networks: dict[str, ModularNetwork]) -> None:
+def bind_parts(body: Curriculum, networks: dict[str, ModularNetwork]) -> None:
     """Build ``body`` on the networks of earlier stages (stage name -> network), as its stage starts (8.3)."""
     body.bind({k: as_part(v) for k, v in networks.items()})
 

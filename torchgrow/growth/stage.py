@@ -10,7 +10,7 @@ starting network (7.4).
 
 from __future__ import annotations
 
-from torchgrow.bodies.base import Body
+from torchgrow.bodies.base import Body, Curriculum
 from torchgrow.config.settings import Settings, Stage
 from torchgrow.engine import simulate_network
 from torchgrow.growth.module import at_maximum
@@ -21,8 +21,9 @@ from torchgrow.network.modular import ModularNetwork
 
 
 def module_body(state: GrowthState, stage: Stage) -> Body:
-    """The body the next module of the stage is evolved on (``Body.for_module``, 8.2)."""
-    return stage.body.for_module(state.best_fitness)
+    """The body the next module of the stage is evolved on (``Curriculum.for_module``, 8.2): else the stage's."""
+    body = stage.body
+    return body.for_module(state.best_fitness) if isinstance(body, Curriculum) else body
 
 
 def stage_over(state: GrowthState, stage: Stage) -> bool:
@@ -76,7 +77,7 @@ def enter_stage(state: GrowthState, settings: Settings, k: int) -> None:
     st = settings.stages[k]
     if k and st.isolated:
         state.parts[settings.stages[k - 1].name] = state.network
-    if st.body.parts:
+    if isinstance(st.body, Curriculum) and st.body.parts:
         bind_parts(st.body, state.parts)
     if k and st.isolated:
         state.network = ModularNetwork(neuron=settings.neuron.name, n_sensors=st.body.n_sensors)

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import torch
 
+from torchgrow.bodies.base import Curriculum
 from torchgrow.config.settings import Settings, Stage
 
 FLOAT_BYTES = 4
@@ -41,7 +42,8 @@ def stage_bytes(stage: Stage, neurons: int) -> int:
     body = stage.body
     copies = body.vary(torch.Generator().manual_seed(0)).episodes
     per_candidate = 2 * neurons * neurons + neurons * body.n_sensors
-    per_candidate += (body.steps + 1) * max(body.n_patterns, 1) * neurons
+    patterns = body.n_patterns if isinstance(body, Curriculum) else 0
+    per_candidate += (body.steps + 1) * max(patterns, 1) * neurons
     return FLOAT_BYTES * (stage.es.mu + stage.es.lam) * copies * per_candidate
 
 

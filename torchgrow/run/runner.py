@@ -18,6 +18,7 @@ from typing import Any, TextIO
 
 from omegaconf import DictConfig, OmegaConf
 
+from torchgrow.bodies.present import body_film, has_scene
 from torchgrow.config.validation import ConfigError, Settings, validate
 from torchgrow.engine import simulate_network
 from torchgrow.figures import body_legs_figure, fitness_per_module_figure, save_figure
@@ -42,7 +43,7 @@ class Film:
     """Filmstrips of a physics body's best candidate after each module and at the end (run dir, TensorBoard).
 
     ``film/module_<k>.png`` and ``.gif`` after module k, ``film.png`` and
-    ``film.gif`` for the final network.  A body without a scene (``has_scene``:
+    ``film.gif`` for the final network.  A body without a scene (``has_scene``, no ``body_film`` registered:
     the step-counting legs, with or without sensors) gets neither files nor a
     line; a machine without OpenGL gets its one-line reason printed once and no
     files (no empty ``film/``).
@@ -54,13 +55,13 @@ class Film:
 
     def shoot(self, body: Any, network: ModularNetwork, sim: Any, name: str, title: str) -> Path | None:
         """Render the simulated network's episode as ``<name>.png``/``.gif``; the PNG's path, or None."""
-        if not self.enabled or not body.has_scene or self.reason is not None:
+        if not self.enabled or not has_scene(body) or self.reason is not None:
             return None
         fire = sim.outputs[:, 0][:, list(network.outputs)] > FIRING_LEVEL
         png = self.run_dir / f"{name}.png"
         made = not png.parent.exists()
         png.parent.mkdir(parents=True, exist_ok=True)
-        reason = body.film(fire, png, png.with_suffix(".gif"), title=title)
+        reason = body_film(body, fire, png, png.with_suffix(".gif"), title=title)
         if reason is not None:
             if made and not any(png.parent.iterdir()):
                 png.parent.rmdir()

@@ -51,7 +51,8 @@ Stride rules (``knee_reset``, ``swing``; ``torchgrow/bodies/legged/stride.py``):
 thesis' knee-lock reset of 6.2 and 2-DOF swing of 5.4 count a stroke only while
 its leg is armed, after a full swing forward, so a shuffle no longer scores.
 ``sensors: [hip]`` closes the loop (``episode.py``): the network hears
-its hip positions.  ``report`` gives the gait metrics of ``gait.py``.
+its hip positions.  Its report (``torchgrow.bodies.present.body_report``) gives the
+gait metrics of ``gait.py``.
 
 Theoretical maximum (``max_fitness``): exact dynamic programming over the hip
 positions of the gait's groups (legs of a group moving together, the lift joints
@@ -72,6 +73,7 @@ from typing import Any
 import torch
 
 from torchgrow.bodies.base import Body, Rollout
+from torchgrow.bodies.layout import LegLayout
 from torchgrow.bodies.legged.config import (
     ACTUATORS,
     GAITS,
@@ -86,6 +88,7 @@ from torchgrow.bodies.legged.config import (
 from torchgrow.bodies.legged.episode import LeggedEpisode
 from torchgrow.bodies.legged.gait import gait_metrics
 from torchgrow.bodies.legged.stride import StrideRule, gait_max_fitness, stride_rule
+from torchgrow.bodies.present import body_report
 
 
 def walk_max_fitness(positions: int, lo: int, hi: int, steps: int) -> int:
@@ -105,6 +108,7 @@ class LeggedBody(Body):
     """Legs, actuator model and gait as data (thesis 5.4, 5.5, 6.3, 7.3)."""
 
     name = "legged"
+    legs: LegLayout
 
     def __init__(
         self,
@@ -123,37 +127,37 @@ class LeggedBody(Body):
         sensors: list[str] | tuple[str, ...] = (),
     ) -> None:
         """The body of ``legs``, ``gait`` and actuator model, its config checked (``legged_config``)."""
-        self.legs = leg_names(legs)
-        self.gait_name, self.groups = gait_groups(gait, self.legs)
+        names = leg_names(legs)
+        self.gait_name, groups = gait_groups(gait, names)
         model = actuator_model(actuator, range, dof, steps, lift_pulse)
-        self.lift_pulse = int(lift_pulse)
+        self.legs = LegLayout(names, groups, int(lift_pulse), model.contact, model.positions)
         self.actuator = model
         stride_rule(self.actuator.contact[0], dof, knee_reset, swing, forced_reset)
         self.knee_reset, self.swing, self.forced_reset = knee_reset, swing, bool(forced_reset)
         self.sensors = sensor_names(sensors)
         self.actuator_name, self.range, self.dof, self.steps = actuator, range, dof, steps
-        self.n_actuators = len(self.legs) * dof
-        self.n_sensors = len(self.legs) * len(self.sensors)
+        self.n_actuators = len(self.legs.names) * dof
+        self.n_sensors = len(self.legs.names) * len(self.sensors)
         self.stepwise = bool(self.sensors)  # closed loop: the network hears its hips (legged_episode)
         self._index_groups()
-        check_max_fitness(max_fitness, self.gait_name, self.groups)
+        check_max_fitness(max_fitness, self.gait_name, self.legs.groups)
         self._max = max_fitness
 
     def _index_groups(self) -> None:
         """Each leg's group, each group's legs, and the counts the distance is divided by (5.4)."""
-        n = len(self.legs)
-        group_of = {leg: k for k, g in enumerate(self.groups) for leg in g}
-        self._group_index = [group_of[leg] for leg in self.legs]
+        n = len(self.legs.names)
+        group_of = {leg: k for k, g in enumerate(self.legs.groups) for leg in g}
+        self._group_index = [group_of[leg] for leg in self.legs.names]
         self._members = [
-            [i for i, leg in enumerate(self.legs) if group_of[leg] == k] for k, _ in enumerate(self.groups)
+            [i for i, leg in enumerate(self.legs.names) if group_of[leg] == k] for k, _ in enumerate(self.legs.groups)
         ]
         self._relations = max(n - 1, 1)
-        self._per_group = n / len(self.groups)
+        self._per_group = n / len(self.legs.groups)
 
     def rollout(self, fire: torch.Tensor) -> Rollout:
         """Move the legs through the commands and score strokes under the gait (5.4, 6.3, 7.3)."""
         steps, batch, _ = fire.shape
-        n = len(self.legs)
+        n = len(self.legs.names)
         lo, hi = self.actuator.contact
         top = self.actuator.positions
         dtype = torch.float32
@@ -170,7 +174,7 @@ class LeggedBody(Body):
         before = pos[:-1].permute(2, 0, 1)  # (legs, T, P): per-leg slices for the scoring below
         legs = hips.permute(2, 0, 1)
         lifts = fire[..., n : 2 * n].permute(2, 0, 1) if self.dof == 2 else None
-        downs = None if lifts is None else (~lifts if self.lift_pulse == 1 else lifts)
+        downs = None if lifts is None else (~lifts if self.legs.lift_pulse == 1 else lifts)
         if self.rule is not None:  # knee-lock reset (6.2) or 2-DOF swing (5.4): strokes count while armed
             keep = legs if downs is None or not self.rule.keep_down else legs | downs
             armed = self.rule.armed(pos[:-1], pos[1:], keep.permute(1, 2, 0)).permute(2, 0, 1)
@@ -216,21 +220,13 @@ class LeggedBody(Body):
             return super().start(batch, device=device, dtype=dtype)
         return LeggedEpisode(self, batch, device=device, dtype=dtype)
 
-    def report(self, positions: torch.Tensor, extras: dict[str, torch.Tensor]) -> dict[str, Any]:
-        """Stride or shuffle: strokes, mean stroke, duty factor, phase offset of one trace (5.4, 6.2)."""
-        down = extras["down"][0] if "down" in extras else None
-        lo_hi = self.actuator.contact
-        return gait_metrics(
-            positions[:, : len(self.legs)], legs=self.legs, groups=self.groups, contact=lo_hi, down=down
-        )
-
     @property
     def max_fitness(self) -> float:
         """The theoretical maximum distance (exact, by dynamic programming over the groups)."""
         if self._max is not None:
             return float(self._max)
         lo, hi = self.actuator.contact
-        sizes = tuple(len(g) for g in self.groups)
+        sizes = tuple(len(g) for g in self.legs.groups)
         return gait_max_fitness(self.actuator.positions, lo, hi, self.steps, sizes, self.rule)
 
     @property
@@ -245,26 +241,18 @@ class LeggedBody(Body):
             out["forced_reset"] = True
         return out
 
-    def leg_range(self) -> tuple[int, int]:
-        """The actuator's ground-contact band (5.4)."""
-        return self.actuator.contact
-
-    def full_range(self) -> int:
-        """The actuator's positions (5.4)."""
-        return self.actuator.positions
-
     def describe(self) -> dict:
         """Body description: legs, gait, actuator model."""
         lo, hi = self.actuator.contact
         out = {
             **super().describe(),
-            "legs": list(self.legs),
+            "legs": list(self.legs.names),
             "gait": self.gait_name,
-            "groups": [list(g) for g in self.groups],
+            "groups": [list(g) for g in self.legs.groups],
             "actuator": self.actuator_name,
             "range": self.range,
             "dof": self.dof,
-            "lift_pulse": self.lift_pulse,
+            "lift_pulse": self.legs.lift_pulse,
             "positions": self.actuator.positions,
             "contact": [lo, hi],
         }
@@ -279,13 +267,13 @@ class LeggedBody(Body):
     def settings(self) -> dict:
         """The keyword arguments that rebuild this body (``make_body(name, **settings)``)."""
         out = {
-            "legs": list(self.legs),
-            "gait": self.gait_name if self.gait_name != "custom" else [list(g) for g in self.groups],
+            "legs": list(self.legs.names),
+            "gait": self.gait_name if self.gait_name != "custom" else [list(g) for g in self.legs.groups],
             "actuator": self.actuator_name,
             "range": self.range,
             "dof": self.dof,
             "steps": self.steps,
-            "lift_pulse": self.lift_pulse,
+            "lift_pulse": self.legs.lift_pulse,
         }
         if self.rule is not None:
             out.update(self._stride_settings())
@@ -294,6 +282,16 @@ class LeggedBody(Body):
         if self._max is not None:
             out["max_fitness"] = self._max
         return out
+
+
+@body_report.register(LeggedBody)
+def legged_report(body: LeggedBody, positions: torch.Tensor, extras: dict[str, torch.Tensor]) -> dict[str, Any]:
+    """Stride or shuffle: strokes, mean stroke, duty factor, phase offset of one trace (5.4, 6.2)."""
+    down = extras["down"][0] if "down" in extras else None
+    legs = body.legs
+    return gait_metrics(
+        positions[:, : len(legs.names)], legs=legs.names, groups=legs.groups, contact=body.actuator.contact, down=down
+    )
 
 
 class Biped(LeggedBody):

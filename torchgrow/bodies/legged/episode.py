@@ -30,9 +30,9 @@ class LeggedEpisode(Episode):
     def __init__(self, body: LeggedBody, batch: int, *, device: torch.device, dtype: torch.dtype) -> None:
         self.body = body
         self.top = body.actuator.positions
-        self.hips = torch.zeros(batch, len(body.legs), device=device, dtype=dtype)
+        self.hips = torch.zeros(batch, len(body.legs.names), device=device, dtype=dtype)
         self.rule = body.rule
-        self.armed = torch.ones(batch, len(body.legs), dtype=torch.bool, device=device)
+        self.armed = torch.ones(batch, len(body.legs.names), dtype=torch.bool, device=device)
         self.commands: list[torch.Tensor] = []
         self.sensors = self._sense()
 

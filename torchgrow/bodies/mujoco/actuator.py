@@ -25,7 +25,7 @@ class PulseActuators:
 
     def __init__(self, body: PhysicsLegged, batch: int) -> None:
         self.body = body
-        n = len(body.legs)
+        n = len(body.legs.names)
         self.counter = np.zeros((batch, n), dtype=np.int64)
         self.lift_counter = np.zeros((batch, n), dtype=np.int64)
         side = np.array([1.0 if leg.y >= 0 else -1.0 for leg in body.spec.legs])
@@ -34,12 +34,12 @@ class PulseActuators:
     def step(self, cmd: np.ndarray, ctrl: np.ndarray) -> None:
         """Move the counters by one step's commands ``cmd`` (P, n_actuators) bool; write the targets into ``ctrl``."""
         body = self.body
-        n, s = len(body.legs), body.slew
+        n, s = len(body.legs.names), body.slew
         self.counter += np.where(cmd[:, :n], s, -s)
         np.clip(self.counter, 0, body.positions, out=self.counter)
         ctrl[:, :n] = self.counter * (2.0 * body.hip_range / body.positions) - body.hip_range
         if body.dof == 2:
-            lifted = cmd[:, n:] if body.lift_pulse == 1 else ~cmd[:, n:]
+            lifted = cmd[:, n:] if body.legs.lift_pulse == 1 else ~cmd[:, n:]
             self.lift_counter += np.where(lifted, s, -s)
             np.clip(self.lift_counter, 0, body.lift_positions, out=self.lift_counter)
             ctrl[:, n:] = self.lift_counter * (self.lift_target / body.lift_positions)

@@ -58,11 +58,13 @@ import numpy as np
 import torch
 
 from torchgrow.bodies.base import Body
+from torchgrow.bodies.layout import LegLayout
 from torchgrow.bodies.mujoco.episode import FLIP_COS, PhysicsEpisode
 from torchgrow.bodies.mujoco.model import ModelSpec, biped_spec, build, leg_reach, quadruped_spec
 from torchgrow.bodies.mujoco.params import SENSORS, PhysicsParams
 from torchgrow.bodies.mujoco.strokes import MIN_STROKES, STRIDE_SHARE, power_strokes
 from torchgrow.bodies.mujoco.terrain import gravity, half_height, slope_of, tile_names, tile_tops
+from torchgrow.bodies.present import body_film, body_report
 
 NEEDS = "the physics bodies need MuJoCo >= 4.0: pip install 'torchgrow[mujoco]'"
 
@@ -87,6 +89,7 @@ class PhysicsLegged(Body):
 
     name = "physics"
     stepwise = True
+    legs: LegLayout
     spec_of = staticmethod(quadruped_spec)
     dofs: tuple[int, ...] = (1, 2)
 
@@ -102,7 +105,7 @@ class PhysicsLegged(Body):
             raise ValueError(f"dof={p.dof}: body {self.name!r} takes {allowed} (1: hip + passive knee; 2: + lift)")
         self.params = p
         self.positions, self.hip_range, self.dof = p.positions, p.hip_range, p.dof
-        self.steps, self.substeps, self.threads, self.lift_pulse = p.steps, p.substeps, p.threads, p.lift_pulse
+        self.steps, self.substeps, self.threads = p.steps, p.substeps, p.threads
         self.lift_positions, self.slew, self.hip_force = p.lift_positions, p.slew, p.hip_force
         self.sensors, self.terrain = p.sensors, p.terrain
         self.spec: ModelSpec = replace(
@@ -112,8 +115,10 @@ class PhysicsLegged(Body):
         if p.terrains is not None:  # a drawn copy rebuilt elsewhere (an evaluator's actor): its terrains
             self.terrains = p.terrains
         self.episodes = len(self.terrains) or 1
-        self.legs = tuple(leg.name for leg in self.spec.legs)
-        n = len(self.legs)
+        names = tuple(leg.name for leg in self.spec.legs)
+        # no contact band (under physics the ground decides where a foot pushes); the hip counter's scale
+        self.legs = LegLayout(names, lift_pulse=int(p.lift_pulse), full_range=self.positions)
+        n = len(names)
         self.n_actuators = n * self.dof
         self.n_sensors = sum({"hip": n, "contact": n, "tilt": 2}[s] for s in self.sensors)
         self._model = None
@@ -219,62 +224,15 @@ class PhysicsLegged(Body):
         """A new episode of ``batch`` independent copies of the body, at the start pose."""
         return PhysicsEpisode(self, batch, device=device, dtype=dtype)
 
-    def leg_range(self) -> tuple[int, int] | None:
-        """No ground-contact band: under physics the ground decides where a foot pushes."""
-        return None
-
-    def full_range(self) -> int | None:
-        """The hip counter's positions (the leg traces' scale)."""
-        return self.positions
-
-    def report(self, positions: torch.Tensor, extras: dict[str, torch.Tensor]) -> dict[str, Any]:
-        """Distance, speed, flip and each leg's strokes in the episode of one candidate (a stride, not a shuffle).
-
-        A *stroke* is a backward swing of the measured hip angle from a turning
-        point to the next that covers at least ``STRIDE_SHARE`` of the hip's
-        range (``power_strokes``); the gait *strides* when every leg makes at
-        least ``MIN_STROKES`` of them (one is a lunge, smaller swings a shuffle).
-        ``hip_sweep``: the share of its range each hip covered in the episode.  On rough ground the
-        distance is the mean over the terrains scored (each in ``terrain_distances_m``); the strokes are
-        those of the first terrain's episode.
-        """
-        pos = positions.detach().cpu().double().numpy()
-        sweep = (pos.max(0) - pos.min(0)) / self.positions if len(pos) else np.zeros(len(self.legs))
-        strokes = [power_strokes(pos[:, j], STRIDE_SHARE * self.positions) for j in range(pos.shape[1])]
-        distance = float(extras["distance"][0])
-        per_terrain = extras.get("episode_fitness")
-        if per_terrain is not None:  # rough ground: the mean over the terrains scored (the held-out ones)
-            distances = [round(float(d), 4) for d in per_terrain[0]]
-            distance = float(per_terrain[0].double().mean())
-        lengths = [x for leg in strokes for x in leg]
-        return {
-            "distance_m": round(distance, 4),
-            "speed_m_s": round(distance / (self.steps * self.seconds_per_step), 4),
-            "flipped": bool(extras["flipped"][0]),
-            "hip_sweep": {leg: round(float(v), 3) for leg, v in zip(self.legs, sweep, strict=True)},
-            "strokes": {leg: len(k) for leg, k in zip(self.legs, strokes, strict=True)},
-            "mean_stroke": round(float(np.mean(lengths)), 2) if lengths else 0.0,
-            "strides": all(len(k) >= MIN_STROKES for k in strokes),
-            "ceiling_m": round(self.distance_limit, 4),
-            "share_of_ceiling": round(distance / self.distance_limit, 4),
-            **({"terrain_distances_m": distances} if per_terrain is not None else {}),
-        }
-
-    def film(self, fire: torch.Tensor, png: Any, gif: Any = None, *, title: str = "") -> str | None:
-        """The filmstrip PNG (and GIF) of one candidate's episode, from a still side camera framing its path."""
-        from torchgrow.bodies.mujoco.render import save_filmstrip
-
-        return save_filmstrip(self, fire, png, gif, title=title, gif_every=max(1, self.steps // 25))
-
     def describe(self) -> dict:
         """Body description: legs, actuator, DOF, timing, sensors."""
         return {
             **super().describe(),
-            "legs": list(self.legs),
+            "legs": list(self.legs.names),
             "positions": self.positions,
             "hip_range": self.hip_range,
             "dof": self.dof,
-            "lift_pulse": self.lift_pulse,
+            "lift_pulse": self.legs.lift_pulse,
             "lift_positions": self.lift_positions,
             "slew": self.slew,
             "hip_force": self.hip_force,
@@ -297,7 +255,7 @@ class PhysicsLegged(Body):
             "substeps": self.substeps,
             "sensors": list(self.sensors),
             "threads": self.threads,
-            "lift_pulse": self.lift_pulse,
+            "lift_pulse": self.legs.lift_pulse,
             "lift_positions": self.lift_positions,
             "slew": self.slew,
             "hip_force": self.hip_force,
@@ -307,6 +265,49 @@ class PhysicsLegged(Body):
 
     def _held_out(self) -> tuple[int, ...]:
         return self.terrain.holdout_seeds() if self.terrain.rough else ()
+
+
+@body_report.register(PhysicsLegged)
+def physics_report(body: PhysicsLegged, positions: torch.Tensor, extras: dict[str, torch.Tensor]) -> dict[str, Any]:
+    """Distance, speed, flip and each leg's strokes in the episode of one candidate (a stride, not a shuffle).
+
+    A *stroke* is a backward swing of the measured hip angle from a turning
+    point to the next that covers at least ``STRIDE_SHARE`` of the hip's
+    range (``power_strokes``); the gait *strides* when every leg makes at
+    least ``MIN_STROKES`` of them (one is a lunge, smaller swings a shuffle).
+    ``hip_sweep``: the share of its range each hip covered in the episode.  On rough ground the
+    distance is the mean over the terrains scored (each in ``terrain_distances_m``); the strokes are
+    those of the first terrain's episode.
+    """
+    pos = positions.detach().cpu().double().numpy()
+    sweep = (pos.max(0) - pos.min(0)) / body.positions if len(pos) else np.zeros(len(body.legs.names))
+    strokes = [power_strokes(pos[:, j], STRIDE_SHARE * body.positions) for j in range(pos.shape[1])]
+    distance = float(extras["distance"][0])
+    per_terrain = extras.get("episode_fitness")
+    if per_terrain is not None:  # rough ground: the mean over the terrains scored (the held-out ones)
+        distances = [round(float(d), 4) for d in per_terrain[0]]
+        distance = float(per_terrain[0].double().mean())
+    lengths = [x for leg in strokes for x in leg]
+    return {
+        "distance_m": round(distance, 4),
+        "speed_m_s": round(distance / (body.steps * body.seconds_per_step), 4),
+        "flipped": bool(extras["flipped"][0]),
+        "hip_sweep": {leg: round(float(v), 3) for leg, v in zip(body.legs.names, sweep, strict=True)},
+        "strokes": {leg: len(k) for leg, k in zip(body.legs.names, strokes, strict=True)},
+        "mean_stroke": round(float(np.mean(lengths)), 2) if lengths else 0.0,
+        "strides": all(len(k) >= MIN_STROKES for k in strokes),
+        "ceiling_m": round(body.distance_limit, 4),
+        "share_of_ceiling": round(distance / body.distance_limit, 4),
+        **({"terrain_distances_m": distances} if per_terrain is not None else {}),
+    }
+
+
+@body_film.register(PhysicsLegged)
+def physics_film(body: PhysicsLegged, fire: torch.Tensor, png: Any, gif: Any = None, *, title: str = "") -> str | None:
+    """The filmstrip PNG (and GIF) of one candidate's episode, from a still side camera framing its path."""
+    from torchgrow.bodies.mujoco.render import save_filmstrip
+
+    return save_filmstrip(body, fire, png, gif, title=title, gif_every=max(1, body.steps // 25))
 
 
 class MujocoQuadruped(PhysicsLegged):

@@ -37,8 +37,8 @@ class PhysicsEpisode(Episode):
         self.touch = self.sim.bind("sensordata") if "contact" in body.sensors else None
         self.up = body.up(batch)
         self.sim.forward()
-        self.hip_adr = np.array([m.joint(f"{leg}_hip").qposadr[0] for leg in body.legs])
-        self.touch_adr = np.array([m.sensor(f"{leg}_touch").adr[0] for leg in body.legs])
+        self.hip_adr = np.array([m.joint(f"{leg}_hip").qposadr[0] for leg in body.legs.names])
+        self.touch_adr = np.array([m.sensor(f"{leg}_touch").adr[0] for leg in body.legs.names])
         self.torso = m.body("torso").id
         self.actuators = PulseActuators(body, batch)
         self.x0 = self.qpos[:, 0].copy()
@@ -89,7 +89,7 @@ class PhysicsEpisode(Episode):
         moved = self.qpos[:, 0] - self.x0
         flipped = ~np.isnan(self.frozen)
         fitness = np.where(flipped, self.frozen, moved)
-        angles = np.stack(self.angles) if self.angles else np.zeros((0, len(self.x0), len(body.legs)))
+        angles = np.stack(self.angles) if self.angles else np.zeros((0, len(self.x0), len(body.legs.names)))
         scale = (angles + body.hip_range) * (body.positions / (2.0 * body.hip_range))
         seconds = max(len(self.angles), 1) * body.seconds_per_step
         f = torch.from_numpy(fitness.astype(np.float32)).to(self.device)
