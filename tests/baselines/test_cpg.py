@@ -23,6 +23,7 @@ from torchgrow.baselines.cpg import (
 )
 from torchgrow.bodies import make_body
 from torchgrow.bodies.base import Body, Rollout
+from torchgrow.bodies.layout import LegLayout
 
 T, F = True, False
 
@@ -30,7 +31,7 @@ T, F = True, False
 class FlatLegs(Body):
     """Two legs whose every command scores 0: CMA-ES sees a flat landscape and stops at once."""
 
-    name, legs, n_actuators, steps = "flat_legs", ("L", "R"), 2, 5
+    name, legs, n_actuators, steps = "flat_legs", LegLayout(("L", "R"), full_range=10), 2, 5
 
     def rollout(self, fire: torch.Tensor) -> Rollout:
         return Rollout(torch.zeros(fire.shape[1]), fire.float())
@@ -38,9 +39,6 @@ class FlatLegs(Body):
     @property
     def max_fitness(self) -> float | None:
         return None
-
-    def full_range(self) -> int | None:
-        return 10
 
 
 class FastFlatLegs(FlatLegs):
@@ -76,7 +74,7 @@ def test_a_counter_of_slew_two_moves_two_positions_a_step_and_clips():
 def test_the_counter_is_the_step_counting_legs_own_hip_position():
     body = make_body("biped", steps=60)
     target = torch.rand(60, 5, 2, generator=torch.Generator().manual_seed(0), dtype=torch.float64) * 200 - 10
-    fire, counter = follow(target, body.full_range())
+    fire, counter = follow(target, body.legs.full_range)
     assert torch.equal(body.rollout(fire).positions, counter.float())
 
 

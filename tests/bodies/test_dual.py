@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 import torch
 
-from torchgrow.bodies import LeggedBody, make_body
+from torchgrow.bodies import LeggedBody, body_report, make_body
 from torchgrow.bodies.dual import DualGaitBody
 
 
@@ -58,12 +58,14 @@ def test_the_report_gives_each_gait_its_own_strokes_and_strides_only_when_both_d
         anti, same = (torch.cat([c, torch.zeros_like(c)], -1) for c in (anti, same))
     fire = torch.stack([anti, same], 1).unsqueeze(1)  # (T, P=1, K=2, actuators): walk anti, jump in phase
     roll = body.rollout(fire)
-    got = body.report(roll.positions[:, 0], {k: v[0:1] for k, v in roll.extras.items()})
+    got = body_report(body, roll.positions[:, 0], {k: v[0:1] for k, v in roll.extras.items()})
     expect = {}
     for name, leg_body, command in (("walk", walk, anti), ("jump", jump, same)):
         own = leg_body.rollout(command.unsqueeze(1))
-        expect[name] = leg_body.report(own.positions[:, 0], {k: v[0:1] for k, v in own.extras.items()})
+        expect[name] = body_report(leg_body, own.positions[:, 0], {k: v[0:1] for k, v in own.extras.items()})
     assert got["gaits"] == expect
     assert expect["walk"]["word"] == "stride" and expect["walk"]["mean_stroke"] >= 5
     assert got["word"] == ("stride" if expect["jump"]["word"] == "stride" else "shuffle")
-    assert got["strokes"] == {leg: expect["walk"]["strokes"][leg] + expect["jump"]["strokes"][leg] for leg in body.legs}
+    assert got["strokes"] == {
+        leg: expect["walk"]["strokes"][leg] + expect["jump"]["strokes"][leg] for leg in body.legs.names
+    }

@@ -83,7 +83,7 @@ def test_the_metrics_read_a_biped_rollout_as_the_hand_built_trace():
     body = Biped(actuator=50, steps=steps)
     positions = body.rollout(fire).positions[:, 0]
     assert torch.equal(positions, trace.float())
-    got = gait_metrics(positions, legs=body.legs, groups=body.groups, contact=body.actuator.contact)
+    got = gait_metrics(positions, legs=body.legs.names, groups=body.legs.groups, contact=body.actuator.contact)
     assert got == gait_metrics(_trace(left, right), legs=("left", "right"), groups=WALK, contact=BAND)
     assert got["mean_stroke"] == 30.0 and got["phase_offset"] == 0.5
 

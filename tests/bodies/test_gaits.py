@@ -122,14 +122,14 @@ def test_lift_pulse_zero_is_the_inverted_lift_command(body_name):
     gen = torch.Generator().manual_seed(3)
     one = make_body(body_name, range=2, dof=2)
     zero = make_body(body_name, range=2, dof=2, lift_pulse=0)
-    n = len(one.legs)
+    n = len(one.legs.names)
     fire = torch.rand(500, 64, 2 * n, generator=gen) < 0.6
     inverted = fire.clone()
     inverted[..., n:] = ~fire[..., n:]
     assert torch.equal(zero.rollout(inverted).fitness, one.rollout(fire).fitness)
     assert not torch.equal(zero.rollout(fire).fitness, one.rollout(fire).fitness)
     assert zero.max_fitness == one.max_fitness
-    assert zero.settings()["lift_pulse"] == 0 and make_body(body_name, **zero.settings()).lift_pulse == 0
+    assert zero.settings()["lift_pulse"] == 0 and make_body(body_name, **zero.settings()).legs.lift_pulse == 0
 
 
 def test_lift_pulse_must_be_zero_or_one():

@@ -7,7 +7,7 @@ import torch
 
 pytest.importorskip("mujoco")
 
-from torchgrow.bodies import make_body  # noqa: E402
+from torchgrow.bodies import body_report, make_body  # noqa: E402
 from torchgrow.bodies.mujoco.body import power_strokes  # noqa: E402
 from torchgrow.config.validation import ConfigError, validate  # noqa: E402
 from torchgrow.engine import network_candidates, run_closed_loop, simulate_network  # noqa: E402
@@ -172,7 +172,7 @@ def test_power_strokes_count_full_backward_swings_not_shuffles_or_one_lunge():
     assert power_strokes(tri, 12.5) == [35.0, 35.0, 35.0]
     body = make_body("mujoco_quadruped", threads=1)
     roll = body.rollout(trot(500))
-    gait = body.report(roll.positions[:, 0], {k: v[:1] for k, v in roll.extras.items()})
+    gait = body_report(body, roll.positions[:, 0], {k: v[:1] for k, v in roll.extras.items()})
     assert gait["strides"] and min(gait["strokes"].values()) >= 4  # the scripted trot: 5 cycles of 100 steps
 
 

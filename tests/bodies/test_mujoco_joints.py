@@ -11,7 +11,7 @@ import torch
 pytest.importorskip("mujoco")
 
 from tests.bodies.test_mujoco import trot  # noqa: E402
-from torchgrow.bodies import make_body  # noqa: E402
+from torchgrow.bodies import body_report, make_body  # noqa: E402
 from torchgrow.bodies.mujoco.model import FOOT_RADIUS, leg_reach  # noqa: E402
 
 pytestmark = pytest.mark.integration  # MuJoCo physics
@@ -49,7 +49,7 @@ def test_a_scripted_trot_at_full_slew_reaches_the_ceiling(slew, half):
     roll = body.rollout(trot(500, half=half))
     share = float(roll.fitness[0]) / body.distance_limit
     assert 0.9 <= share <= 1.1
-    gait = body.report(roll.positions[:, 0], {k: v[:1] for k, v in roll.extras.items()})
+    gait = body_report(body, roll.positions[:, 0], {k: v[:1] for k, v in roll.extras.items()})
     assert gait["ceiling_m"] == pytest.approx(body.distance_limit, abs=1e-4)
     assert gait["share_of_ceiling"] == pytest.approx(share, abs=1e-4)
 
@@ -58,8 +58,8 @@ def test_a_foot_sinks_under_2_mm_and_the_knee_stays_on_its_stop():
     body = make_body("mujoco_quadruped", threads=1)
     ep, xpos = _settled(body)
     m = body.model
-    feet = [m.geom(f"{leg}_foot").id for leg in body.legs]
-    knees = [m.joint(f"{leg}_knee").qposadr[0] for leg in body.legs]
+    feet = [m.geom(f"{leg}_foot").id for leg in body.legs.names]
+    knees = [m.joint(f"{leg}_knee").qposadr[0] for leg in body.legs.names]
     sink = FOOT_RADIUS - xpos[0, feet, 2]
     assert float(sink.max()) < 0.002  # standing: measured 0.02 mm (0.45 mm with the old soft contacts)
     assert float(np.abs(ep.qpos[0, knees] - body.spec.knee_rest).max()) < 0.005

@@ -26,7 +26,7 @@ def need_gl() -> None:
 def trot(body, steps: int = STEPS, half: int = 25) -> torch.Tensor:
     """Scripted commands (T, n_actuators): diagonal pairs alternate every ``half`` steps, swing legs lifted (2 DOF)."""
     phase = (torch.arange(steps) // half) % 2 == 0
-    n = len(body.legs)
+    n = len(body.legs.names)
     hips = torch.zeros(steps, n, dtype=torch.bool)
     if n == 4:  # FL, FR, RL, RR: FL + RR push while FR + RL swing, then swap
         hips[:, 0], hips[:, 3] = phase, phase

@@ -8,7 +8,7 @@ import torch
 from matplotlib.patches import Circle, FancyArrowPatch
 
 from tests.golden.thesis_network import thesis_network
-from torchgrow.bodies import Biped, DualGaitBody, Quadruped, VisionBody
+from torchgrow.bodies import Biped, Body, DualGaitBody, Quadruped, Rollout, VisionBody
 from torchgrow.figures import (
     body_figure,
     body_legs_figure,
@@ -73,20 +73,45 @@ def test_a_vision_candidate_is_drawn_as_its_patterns_and_leg_patterns_by_dispatc
     assert len(fig.axes) == 2 * len(body.patterns) and fig.get_suptitle() == "stage 2"
     assert [ax.get_title() for ax in fig.axes[:4]] == ["go right", "go left", "go forward", "retreat"]
     assert [ax.get_title() for ax in fig.axes[4:]] == ["1010: correct", "0101: wrong", "1111: correct", "0000: correct"]
-    assert body.figure(fired) is None  # the body draws nothing itself: the figures dispatch on it
+    assert body_figure.dispatch(VisionBody) is not body_figure.dispatch(Body)  # the figures dispatch on the body
 
 
-def test_a_body_registered_nowhere_is_asked_its_own_figure_hook_and_none_means_the_leg_trace():
+def test_a_body_registered_nowhere_gets_the_leg_trace_and_a_registered_one_its_own_figure():
     class Drawn(Biped):
-        def figure(self, positions: torch.Tensor, title: str = "") -> object:
-            return ("own figure", title)
+        pass
+
+    @body_figure.register(Drawn)
+    def _drawn(body: Drawn, positions: torch.Tensor, *, title: str = "") -> object:
+        return ("own figure", title)
 
     assert body_figure(Drawn(actuator=50), torch.zeros(20, 2), title="t") == ("own figure", "t")
     assert body_legs_figure(Drawn(actuator=50), torch.zeros(20, 2), title="t") == ("own figure", "t")
     assert body_figure(Biped(actuator=50), torch.zeros(20, 2)) is None
+    assert not hasattr(Body, "figure")
     dual = DualGaitBody()
     fig = body_legs_figure(dual, torch.zeros(20, 2, 2), title="dual")
     assert [ax.get_title() for ax in fig.axes] == [f"switch: {g}" for g in dual.gaits]
+
+
+class Unlegged(Body):
+    """A body of one's own without legs (``Body.legs`` None)."""
+
+    n_actuators, steps = 2, 20
+
+    def rollout(self, fire: torch.Tensor) -> Rollout:
+        return Rollout(fire.float().sum((0, 2)), fire.float())
+
+    @property
+    def max_fitness(self) -> float:
+        return 40.0
+
+
+def test_a_body_without_legs_gets_unnamed_traces_without_a_band():
+    fig = body_legs_figure(Unlegged(), torch.zeros(20, 2), title="mine")
+    ax = fig.axes[0]
+    assert Unlegged().legs is None and len(ax.lines) == 2
+    assert not [p for p in ax.patches if p.get_label() == "ground contact"]
+    assert ax.get_legend().get_title().get_text() == ""  # no gait groups to name
 
 
 def test_every_figure_name_of_the_old_module_is_importable_from_the_package():

@@ -203,18 +203,12 @@ def test_a_legged_experiment_says_how_many_seeds_stride_and_the_median_runs_gait
     )
 
 
-def test_an_old_summary_without_gait_gets_it_from_its_network_file(tmp_path, monkeypatch):
+def test_an_old_summary_without_gait_gets_it_from_its_network_file(tmp_path):
     from omegaconf import OmegaConf
 
     from tests.conftest import tiny_config
-    from torchgrow.bodies import LeggedBody
-    from torchgrow.bodies.legged.gait import gait_metrics
     from torchgrow.run.runner import grow
 
-    def report(self, positions, extras):  # as LeggedBody reports it (1 DOF)
-        return gait_metrics(positions, legs=self.legs, groups=self.groups, contact=self.actuator.contact)
-
-    monkeypatch.setattr(LeggedBody, "report", report)
     run_dir = tmp_path / "runs" / "biped_walk" / "seed0"
     summary = grow(OmegaConf.create(tiny_config(**{"growth.module_sizes": [2]})), run_dir)
     recorded = summary.pop("gait")

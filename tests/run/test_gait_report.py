@@ -10,8 +10,6 @@ from omegaconf import OmegaConf
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
 from tests.conftest import tiny_config
-from torchgrow.bodies import LeggedBody
-from torchgrow.bodies.legged.gait import gait_metrics
 from torchgrow.run.dashboard import gait_scalars
 from torchgrow.run.progress import gait_line
 
@@ -45,17 +43,7 @@ def test_gait_scalars_take_the_mean_stroke_and_the_legs_mean_duty_factor():
     assert gait_scalars({}) == {}
 
 
-@pytest.fixture
-def reporting(monkeypatch):
-    """LeggedBody.report as the legged bodies will give it: the gait metrics of the hip trace (1 DOF)."""
-
-    def report(self, positions, extras):
-        return gait_metrics(positions, legs=self.legs, groups=self.groups, contact=self.actuator.contact)
-
-    monkeypatch.setattr(LeggedBody, "report", report)
-
-
-def test_a_run_prints_records_and_logs_the_legged_gait(tmp_path, reporting):
+def test_a_run_prints_records_and_logs_the_legged_gait(tmp_path):
     from torchgrow.cli.simulate import run as simulate
     from torchgrow.run.runner import grow
 

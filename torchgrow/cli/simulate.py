@@ -3,7 +3,7 @@
 The thesis' "Simulate Network": load a saved network, run it on the body it was
 grown for (the body recorded in the file, changed by ``KEY=VALUE`` overrides
 such as ``body.actuator=50`` or ``steps=1000``), print the fitness and the
-body's gait measurements (``Body.report``, one ``gait:`` line: a legged body's
+body's gait measurements (``body_report``, one ``gait:`` line: a legged body's
 strokes, stride or shuffle; a physics body's speed and power strokes) and write
 the figures of the simulation: the leg trace, and for a physics body a
 filmstrip PNG and GIF (``<name>_film.png``, ``.gif``; ``--no-film`` skips

@@ -1,6 +1,6 @@
 """Stride or shuffle on the results page: how many seeds of a legged experiment stride, and the median gait (6.2).
 
-A run's gait is its summary's ``gait`` entry (``Body.report``, ``torchgrow/bodies/legged/gait.py``)
+A run's gait is its summary's ``gait`` entry (``body_report``, ``torchgrow/bodies/legged/gait.py``)
 or, for a summary written before there was one, recomputed from its network file.
 """
 
@@ -14,7 +14,7 @@ def run_gait(run: dict) -> tuple[dict | None, bool]:
 
     The summary's ``gait`` where it has one; else, for a step-counting legged
     body (its recorded description names legs and a contact band), the report
-    (``Body.report``) of the network in ``network.json`` simulated again on that
+    (``body_report``) of the network in ``network.json`` simulated again on that
     body.  (None, False) without one.
     """
     if "gait" in run:

@@ -7,7 +7,7 @@ Against the module (its number, from 1):
 ``fitness/module_best``, ``network/neurons``, ``network/connections``,
 ``module/size``, ``module/generations``, ``module/evaluations``, ``module/wall_s``,
 ``module/kept`` and ``perf/module_evals_per_s``; where the body's report of the
-best network (``Body.report``, given as ``gait``) has them, ``gait/mean_stroke``
+best network (``body_report``, given as ``gait``) has them, ``gait/mean_stroke``
 (its mean stroke length, stride or shuffle: ``torchgrow.bodies.legged.gait``) and
 ``gait/duty_factor`` (the mean over the legs).
 
@@ -103,7 +103,7 @@ def key_hparams(config: dict[str, Any], extra: Sequence[str] = ()) -> dict[str, 
 def gait_scalars(gait: dict[str, Any]) -> dict[str, float]:
     """``gait/mean_stroke`` and ``gait/duty_factor`` (mean over the legs) of a body's report, where it has them.
 
-    The report is ``Body.report``'s of the best candidate; a legged body's holds
+    The report is ``body_report``'s of the best candidate; a legged body's holds
     the stroke lengths and duty factors of ``torchgrow.bodies.legged.gait`` (5.4, 6.2).
     """
     out: dict[str, float] = {}

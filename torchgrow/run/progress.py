@@ -40,7 +40,7 @@ def module_line(record: ModuleRecord, max_fitness: float | None) -> str:
 
 
 def gait_line(gait: dict[str, Any]) -> str:
-    """The one-line ``gait:`` summary of a body's report (``Body.report``) of the best candidate.
+    """The one-line ``gait:`` summary of a body's report (``body_report``) of the best candidate.
 
     A step-counting legged body's report (``torchgrow.bodies.legged.gait``: stride or
     shuffle, 5.4, 6.2, 6.3) and a physics body's (speed, power strokes, flip)
