@@ -43,9 +43,9 @@ class Film:
     """Filmstrips of a physics body's best candidate after each module and at the end (run dir, TensorBoard).
 
     ``film/module_<k>.png`` and ``.gif`` after module k, ``film.png`` and
-    ``film.gif`` for the final network.  A body without a scene (``has_scene``, no ``body_film`` registered:
-    the step-counting legs, with or without sensors) gets neither files nor a
-    line; a machine without OpenGL gets its one-line reason printed once and no
+    ``film.gif`` for the final network.  A body without a scene (``has_scene``:
+    no ``body_film`` registered for its class, as for the step-counting legs,
+    with or without sensors) gets neither files nor a line; a machine without OpenGL gets its one-line reason printed once and no
     files (no empty ``film/``).
     """
 
