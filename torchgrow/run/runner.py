@@ -45,8 +45,8 @@ class Film:
     ``film/module_<k>.png`` and ``.gif`` after module k, ``film.png`` and
     ``film.gif`` for the final network.  A body without a scene (``has_scene``:
     no ``body_film`` registered for its class, as for the step-counting legs,
-    with or without sensors) gets neither files nor a line; a machine without OpenGL gets its one-line reason printed once and no
-    files (no empty ``film/``).
+    with or without sensors) gets neither files nor a line; a machine without
+    OpenGL gets its one-line reason printed once and no files (no empty ``film/``).
     """
 
     def __init__(self, run_dir: Path, *, enabled: bool, out: TextIO, quiet: bool) -> None:
