@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
-from torchgrow.bodies.base import Body, Episode, Rollout
+from torchgrow.bodies.base import Body, Curriculum, Episode, Rollout
 from torchgrow.bodies.dual import DualGaitBody, DualGaitParams
 from torchgrow.bodies.integration import IntegrationBody, IntegrationParams
+from torchgrow.bodies.layout import LegLayout
 from torchgrow.bodies.legged.body import (
     ACTUATORS,
     GAITS,
@@ -18,6 +19,7 @@ from torchgrow.bodies.legged.params import LeggedParams, QuadrupedParams
 from torchgrow.bodies.legged.stride import StrideRule, gait_max_fitness
 from torchgrow.bodies.mujoco import MujocoBiped, MujocoQuadruped, PhysicsLegged
 from torchgrow.bodies.mujoco.params import MudskipperParams, PhysicsParams
+from torchgrow.bodies.present import body_film, body_report, has_scene
 from torchgrow.bodies.registry import (
     BODIES,
     ENTRY_POINTS,
@@ -56,9 +58,11 @@ __all__ = [
     "Actuator",
     "Biped",
     "Body",
+    "Curriculum",
     "DualGaitBody",
     "DualGaitParams",
     "Episode",
+    "LegLayout",
     "MudskipperParams",
     "MujocoBiped",
     "MujocoQuadruped",
@@ -74,8 +78,11 @@ __all__ = [
     "VisionParams",
     "gait_max_fitness",
     "StrideRule",
+    "body_film",
     "body_keys",
     "body_names",
+    "body_report",
+    "has_scene",
     "is_body",
     "make_body",
     "register_body",

@@ -38,7 +38,7 @@ from typing import Any
 
 import torch
 
-from torchgrow.bodies.base import Body, Part, Rollout
+from torchgrow.bodies.base import Curriculum, Part, Rollout
 from torchgrow.bodies.params import STEPS, check_steps
 from torchgrow.bodies.vision import VisionBody
 
@@ -79,7 +79,7 @@ class IntegrationParams:
         object.__setattr__(self, "select_patterns", select_patterns)
 
 
-class IntegrationBody(Body):
+class IntegrationBody(Curriculum):
     """A multiplexer test bench: the selected gait network's outputs must reach the outputs (thesis 8.3)."""
 
     name = "integration"

@@ -92,7 +92,7 @@ def key_hparams(config: dict[str, Any], extra: Sequence[str] = ()) -> dict[str, 
 def gait_scalars(gait: dict[str, Any]) -> dict[str, float]:
     """``gait/mean_stroke`` and ``gait/duty_factor`` (mean over the legs) of a body's report, where it has them.
 
-    The report is ``Body.report``'s of the best candidate; a legged body's holds
+    The report is ``body_report``'s of the best candidate; a legged body's holds
     the stroke lengths and duty factors of ``torchgrow.bodies.legged.gait`` (5.4, 6.2).
     """
     out: dict[str, float] = {}
