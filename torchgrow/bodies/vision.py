@@ -1,63 +1,13 @@
 """The vision body: a pixel grid that deconstrains 1x1 -> 3x3 -> 5x5 (thesis 8.2, Figs. 8-1, 8-2, appendix E).
 
-The grid has 25 pixels; stage 1 uses its centre pixel, stage 2 the centre 3x3
-block, stage 3 all 5x5 (appendix E: "the centre grid is selected for single
-patterns").  A pixel is ON (black, an object) = +1 or OFF (white) = -1.  The
-sensors are numbered from the centre outwards -- centre, the ring of 8, the ring
-of 16, row by row within a ring -- so a grid's sensors are the first ``grid**2``
-and a smaller grid's network reads the same pixels inside a larger one.
+Pixels are +1 (ON) or -1 (OFF), the sensors numbered from the centre out; each
+stage has input patterns, each with a target leg pattern on the 4 outputs
+(FL FR RL RR).  Every pattern is one independent 1-step evaluation, the
+patterns a batch dimension (``n_patterns``); the modules are swept in the
+order signals flow (``sweep``); 10 per whole leg pattern right.  With
+``present: gradual`` each module gets one pattern more (``for_module``).
 
-Each stage has a set of input patterns, each with a target *leg pattern* on the
-4 output neurons, one per leg of a quadruped (front left, front right, rear
-left, rear right): 1 = the leg fires (it pushes back, driving the body forward,
-5.4), 0 = it does not (it drives the body backward).  The leg patterns:
-
-* ``walk`` / ``go forward`` 1111: every leg drives forward;
-* ``retreat`` 0000: every leg drives backward (flight);
-* ``go left`` 0101: the right legs forward, the left legs back (a turn on the spot);
-* ``go right`` 1010.
-
-The thesis' pattern figures (8-2, 8-4, 8-8, 8-9) are not in its text; the sets
-below follow 8.2's description -- "simple fight or flight responses" on one
-pixel, a toad's orienting responses (Ewert) on 3x3, "the identification of
-obstacles in the field of view" on 5x5 -- and keep 8.2's named responses in
-8.2's order (retreat then walk; go right, go left, go forward, ...).  ``#`` is ON:
-
-stage 1, 1x1 (retreat, walk)::
-
-    retreat  #    a dark shape fills the view: flee        0000
-    walk     .    nothing in view: walk on                 1111
-
-stage 2, 3x3 (prey orienting and a threat, as in a toad's worm/antiworm tests)::
-
-    go right    ..#/..#/..#  something on the right: turn to it    1010
-    go left     #../#../#..  something on the left                 0101
-    go forward  .../###/...  a worm (horizontal bar) ahead: approach 1111
-    retreat     .#./.#./.#.  an antiworm (vertical bar) ahead: flee  0000
-
-stage 3, 5x5 (obstacles against prey: the same side asks opposite turns)::
-
-    walk            empty field                               1111
-    avoid left      an obstacle filling the left two columns  1010 (go right)
-    avoid right     an obstacle filling the right two columns 0101 (go left)
-    wall ahead      a wall across the middle three rows       0000 (retreat)
-    prey left       a small worm at the left of the middle row  0101 (go left)
-    prey right      a small worm at the right of the middle row 1010 (go right)
-
-Evaluation (8.2): "the duration for all the vision experiments is 1 timestep".
-Every pattern is one independent 1-step evaluation with fresh state, and the
-patterns are one more batch dimension (``n_patterns``).  Within the step the
-modules are swept in the order signals flow (``sweep``), so that a module added
-after the output module still reaches the outputs, as 8.2's second module does.
-Score: 10 for every pattern whose whole leg pattern is right (8.2: "a score of
-10 for successfully producing the correct output pattern"); maximum 10 per
-pattern.
-
-Patterns are introduced one per module (8.2: module 1 was "trained to produce
-the initial leg pattern (retreat)", then "a new module was added ... to train
-both the patterns"): with ``present: gradual`` the next module of a stage is
-evolved on one pattern more than the network has mastered so far
-(``for_module``); ``present: all`` shows every pattern to every module.
+The grid, the pattern sets, the evaluation and the stages: docs/vision.md.
 """
 
 from __future__ import annotations

@@ -1,69 +1,13 @@
 """Legged bodies: legs, actuator model and gait, all data (thesis 5.4, 5.5, 6.2, 6.3, 7.3, C).
 
-A legged body is its legs (names), its actuator model and its gait: groups of
-legs that move in phase, the groups in anti-phase (biped walk {L},{R}; biped jump
-{L,R}; quadruped trot {FL,RR},{FR,RL}; pronk {FL,FR,RL,RR}).  A new leg count or
-gait is a config entry; the known ones are ``config.py``, the settings, their
-defaults and checks ``params.py`` (``LeggedParams``).
+A legged body is its legs, its actuator model (hip positions 0..N, a contact
+range, 1 or 2 DOF) and its gait (groups of legs in phase, the groups in
+anti-phase).  The known legs, actuators and gaits are ``config.py``; the
+settings ``params.py`` (``LeggedParams``); the episode ``episode.py``; the
+report ``torchgrow.bodies.present.body_report`` with ``gait.py``'s metrics.
+``max_fitness`` is exact dynamic programming over the groups' hip positions.
 
-Actuators (5.4).  Each leg's hip (the first, active joint) has positions 0 (fully
-forward) to N (fully back) and moves one position a step: back when its output
-fires (output 1, Fig. 5-9), forward otherwise, stopping at the ends.  The foot
-can push on the ground only inside the contact range:
-
-* ``actuator: 50`` (Fig. 5-8): N = 50, contact 10-40, one passive knee;
-* ``actuator: 180, range: 1`` (Figs. 5-10, 5-11): N = 180, contact 45-135;
-* ``actuator: 180, range: 2`` (Fig. 5-11, 7.3): N = 180, contact 63-117.
-
-``dof: 1`` is one active and one passive DOF per leg (the knee folds on the
-forward swing, so the foot never drags).  ``dof: 2`` adds an active second joint
-per leg (5.4, 7.3) that lifts the foot.  ``lift_pulse`` says which pulse lifts
-it: ``1`` (the biped of 7.3: "a +1 pulse to lift the joint off the ground and a
-zero pulse to rest the joint on the ground"), so the foot is up on a step its
-output fires and down otherwise; or ``0`` (the quadruped of 7.3: "a +1 pulse to
-rest the joint on the ground and a zero pulse to lift the joint off the
-ground"), so the foot is down on a step its output fires.  Then a power stroke needs the
-foot down, and a leg that swings forward with its foot on the ground inside the
-contact range drags the body back one position (the knee no longer folds).
-Actuator outputs are ordered: the hips of the legs in order, then (2 DOF)
-their lift joints.  All legs start fully forward (position 0), feet down.
-
-Fitness: distance moved under the gait's phase constraint (5.4: "the robot was
-only allowed to move when the legs were moving in opposite directions"; the
-distance "clocks up the steps taken as the leg moves backwards" on the ground).
-Per step, a leg *strokes* when it fires with its stroke p -> p + 1 inside the
-contact range (lo <= p, p + 1 <= hi) and, with 2 DOF, its foot down.  Each
-stroke counts with the share of the leg's phase relations that hold: every
-other leg of its group must also push back (really moving, foot down) and every
-leg of the other groups must swing forward (really moving: not resting at the
-fully forward stop).  With 2 DOF every dragging foot (above) subtracts one.  The
-step's distance is that sum divided by the legs per group, so a whole group
-pushing in phase while the rest swing forward with their feet up moves the body
-one position, and a step scores at most 1.  Each lift joint thus earns its own
-credit: a foot down for its leg's strokes, up on its leg's swings.  For the
-1-DOF biped walk this is exactly: one leg strokes in the band while the other
-really moves forward.  A leg parked at the forward stop
-is not moving: without that, one parked leg lets the other score alone, a
-degenerate one-legged optimum in which growth stalls.  The rule, like the
-thesis', scores a short shuffle inside the band as well as a full stride.
-
-Stride rules (``knee_reset``, ``swing``; ``torchgrow/bodies/legged/stride.py``): the
-thesis' knee-lock reset of 6.2 and 2-DOF swing of 5.4 count a stroke only while
-its leg is armed, after a full swing forward, so a shuffle no longer scores.
-``sensors: [hip]`` closes the loop (``episode.py``): the network hears
-its hip positions.  Its report (``torchgrow.bodies.present.body_report``) gives the
-gait metrics of ``gait.py``.
-
-Theoretical maximum (``max_fitness``): exact dynamic programming over the hip
-positions of the gait's groups (legs of a group moving together, the lift joints
-set as each step needs); tests check it against brute-force enumeration over
-all legs and all commands.  Anti-phase gaits reach it with ``steps - lo - 1``
-strokes after walking into the band (biped walk 454 in range 1, 436 in range 2,
-489 on the 50-position actuator); a quadruped trot earns 2/3 more on the step
-that splits its pairs into anti-phase (each leg's partner relation holds while
-all four push): 454 2/3.  Single-group gaits (jump, pronk) must recover after
-every stroke: 272.  Gaits of more than two groups, or of unequal groups, need
-``max_fitness`` given in the config.
+Actuators, fitness, stride rules and the maximum: docs/bodies.md.
 """
 
 from __future__ import annotations
