@@ -1,50 +1,14 @@
 """Physics bodies: MuJoCo legs driven by the thesis' pulse actuator, closed loop (thesis 5.4, 5.5, 7.3).
 
-The actuator is the thesis' own (5.4, Fig. 5-9): each hip has a position counter
-of ``positions`` positions, 0 fully forward to N fully back, moved one position
-back on a step its output fires and one forward otherwise, clipped at both ends.
-The counter is the target of the hip's position servo, mapped linearly onto the
-hip's angle range ``[-hip_range, +hip_range]`` (radians; positive swings the foot
-back).  With ``dof: 2`` each leg's lift servo (7.3's second active DOF) rolls
-the leg outwards, off the ground.  The thesis drives it by "the same motor
-mechanism" (5.4): a lift counter of ``lift_positions`` positions moves one up
-on a step its lift output says so (``lift_pulse`` as on the step-counting legs:
-1 lifts on a fired output, 0 on a silent one) and one down otherwise, and the
-servo's target is the counter's share of the full lift.  A lift output that
-toggles every step therefore moves the leg by one position: a bang-bang lift
-servo instead let a body scoot 3.4 m in 5 s on vibration alone (its hips
-shuffling at the back of their range).  Outputs are ordered as on
-``LeggedBody``: the hips of the legs in order, then their lifts.
+Each hip's servo follows the thesis' position counter (5.4, Fig. 5-9), each
+lift (``dof: 2``) a lift counter; one network step is ``substeps`` physics
+steps of ``model.TIMESTEP``, the population one ``mujoco.batch.Batch``.  The
+closed loop (``stepwise``) alternates a network step and ``Episode.step``
+(``episode.py``), the ``sensors`` being ``hip``, ``contact`` and ``tilt``.
+Fitness: the torso's forward displacement (m), frozen on a flip; no exact
+maximum.  Strokes: ``strokes.py``; ground: ``terrain.py``.
 
-One network step is ``substeps`` physics steps of ``model.TIMESTEP`` (5 x 2 ms = 0.01 s by
-default: a 500-step episode is 5 s, a full sweep of the 50-position hip 0.5 s).
-The whole population is one ``mujoco.batch.Batch``: every candidate its own
-simulation, stepped in native threads, bit-identical at any thread count.
-
-Closed loop (``stepwise``): the engine alternates one batched network step and
-one body step (``start`` -> ``Episode.step``; the episode is ``episode.py``).
-The body's sensors, chosen with ``sensors`` (none by default: the thesis' gait
-networks are self-oscillating), feed the network through the ordinary sensor
-wiring:
-
-* ``hip``: each hip's measured angle over its range, in [-1, 1];
-* ``contact``: each foot's touch sensor: +1 while anything pushes on it, else -1;
-* ``tilt``: the torso's pitch and roll against gravity (sines of the angles).
-
-``slew`` is how many positions a counter moves a step (1, the thesis);
-``hip_force`` the hip servo's torque limit; ``terrain`` the ground (flat by
-default, else seeded rough ground: ``terrain.py``, ``vary``).  ``speed_limit``
-and ``distance_limit`` are the kinematic ceiling (docs/physics.md).
-
-Fitness: the torso's forward displacement (metres, along x) over the episode.
-A body whose torso tilts more than 60 degrees from upright has flipped: it stops
-scoring, keeping the displacement it had then.  There is no exact maximum
-(``max_fitness`` is None): growth stops by patience.  ``Rollout.positions`` are
-the hips' measured angles on the counter's scale (0..N), so the leg traces read
-as the step-counting legs' do; ``Rollout.extras`` carries ``flipped``,
-``distance`` (the torso's final displacement, flipped or not) and ``speed``
-(the fitness per second, m/s).  The report counts each leg's strokes
-(``strokes.py``).
+Actuator mapping, sensors, ceiling, terrain and fitness: docs/physics.md.
 """
 
 from __future__ import annotations
