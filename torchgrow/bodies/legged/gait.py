@@ -1,42 +1,13 @@
 """Gait metrics of one candidate's hip trace on a step-counting legged body: stride or shuffle (thesis 5.4, 6.2, 6.3).
 
-The hip of a leg moves one position a step over 0 (fully forward) .. N (fully
-back), and its foot pushes only inside the contact band ``lo``-``hi`` (5.4).
-The thesis' walks are full strides, the legs swinging "between position 5 and
-40, out of phase" (6.2, Fig. 6-3); a trace that scores by stepping one position
-to and fro at the band's edge is a *shuffle*.  The metrics here tell them apart.
+From ``positions`` (T, legs), the hip position after each step, and with 2 DOF
+``down`` (T, legs), the foot on the ground: ``strokes`` (maximal runs of back
+moves inside the contact band ``lo``-``hi``), ``mean_stroke``,
+``duty_factor``, ``phase_offset`` (group 2's lag in cycles, from the moves'
+auto- and cross-correlation), ``word`` (``"stride"`` when ``mean_stroke >=
+STRIDE``, else ``"shuffle"``) and ``groups``.
 
-``positions`` (T, legs) is the hip position after each step; before the first
-step every hip is at 0.  Step t moves a leg *back* when its position rises by
-one (from ``p = positions[t - 1]`` to ``p + 1``), and that move is *inside the
-band* when ``lo <= p`` and ``p + 1 <= hi``.  With 2 DOF ``down`` (T, legs) bool
-says the foot is on the ground on step t; only back moves with the foot down
-count below (a back move with the foot up is no move of a stroke).
-
-* A *stroke* of a leg is a maximal run of consecutive steps each moving it back
-  inside the band (foot down with 2 DOF): a power stroke; its length is the
-  number of moves in the run (the positions travelled on the ground).  Moves
-  behind or in front of the band make no stroke: a leg swinging 0 <-> 11 with the
-  band from 10 makes strokes of 1, a shuffle.
-* ``strokes``: each leg's number of strokes; ``mean_stroke``: the mean stroke
-  length over all legs' strokes, 0.0 without any (2 decimals).
-* ``duty_factor``: each leg's share of the T steps in stance, moving back inside
-  the band (foot down with 2 DOF), 3 decimals.
-* ``phase_offset``: with two gait groups, how far group 2 lags group 1, in
-  cycles in [0, 1) (0.5 is anti-phase, 6.2's walk and 6.3's trot).  Each
-  group's mean hip trace is taken as its moves (the change on each step, from 0
-  before the first) less their mean, x1 and x2.  The period P is the first lag
-  2 <= L <= T // 2 at which the autocorrelation of x1 (the mean of
-  ``x1[t] * x1[t + L]`` over the overlap) is positive, higher than at L - 1 and
-  not lower than at L + 1; the lag l in [0, P) maximises the cross-correlation
-  (the mean of ``x1[t] * x2[t + l]``; the first maximum on ties); the offset is
-  l / P (3 decimals).  None with other than two groups or when no period is
-  found (a constant trace, fewer than two cycles).  Moves, not positions: the
-  autocorrelation of a stride's triangle wave peaks flatly, and the ends of the
-  trace shift that peak by a step, while its moves (a square wave) peak sharply.
-* ``word``: ``"stride"`` when ``mean_stroke >= STRIDE`` (5 positions), else
-  ``"shuffle"``.
-* ``groups``: the gait groups, lists of leg names, for the record.
+Definitions, rounding and the phase-offset algorithm: docs/strides.md ("Gait metrics").
 """
 
 from __future__ import annotations
