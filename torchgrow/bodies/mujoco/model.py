@@ -1,40 +1,14 @@
 """MJCF models of the physics bodies, built from a leg layout (thesis 5.4, 5.5, 7.3).
 
-Two bodies, one leg design.  A leg hangs from the torso on a hip hinge about the
-lateral (y) axis: a positive angle swings the foot back.  Below the thigh a knee
-hinge, also about y, carries the shank and a ball foot.
+Two bodies, one leg design: a hip hinge about the lateral (y) axis (positive
+swings the foot back), a thigh, the passive knee of Fig. 5-8 (bent back by
+``knee_rest``, held on its stop by a preloaded spring), a shank and a ball foot
+with a touch sensor; ``dof: 2`` adds a lift hinge about the long axis (5.4,
+7.3).  ``mujoco_quadruped``: a box torso on four legs (FL, FR, RL, RR);
+``mujoco_biped``: the mudskipper, two front legs and two skids.  ``terrain``
+adds rough ground (``terrain.py``).
 
-* The passive knee of Fig. 5-8 (5.4: the knee "can only bend forward and locks
-  when bent backwards").  At rest the shank is bent back by ``knee_rest`` and
-  held on that stop by a preloaded spring.  On the power stroke the ground's
-  push on the foot presses the shank onto its stop, so the leg is rigid and
-  propels the body; on the forward swing the ground's drag folds the shank
-  further back and up, so the foot slides along lightly.  The fold is first
-  order in the angle because the shank is already bent: a straight hanging
-  shank hardly rises when it folds, and its leg drags as hard as it pushes.
-* ``dof: 2`` adds the thesis' second active DOF (5.4, 7.3: "it has to lift the
-  second degree of freedom until the forward position is reached and then place
-  it on the ground"): a lift hinge at the hip about the body's long axis, a
-  position servo that rolls the leg outwards and off the ground, or holds it
-  down.  The passive knee stays.
-
-``mujoco_quadruped`` is a box torso on four such legs (FL, FR, RL, RR).
-``mujoco_biped`` is the thesis' mudskipper (5.4: "the robot can drag itself
-about using two front legs"): a torso whose rear rests on two low-friction
-skids (two, so that it cannot roll onto the swinging leg) and two front legs.
-
-Only the feet, the shanks, the torso and the skids collide, and only with the
-floor, whose own friction is tiny: MuJoCo takes the larger of two geoms'
-coefficients, so the feet grip (1.0) and the belly and skids slide (0.05-0.1).
-The servo-driven joints carry armature (a geared servo's reflected rotor
-inertia): without it the light legs on stiff servos chatter, and a body holding
-still crept forward by vibration.  The passive knee has none (no motor, no
-gearbox).  Contacts and the knee's stop are stiff (solref 0.004 s on a 2 ms
-step): a foot sinks under 2 mm, the knee stays on its stop.  Each foot has a
-touch sensor.  ``terrain`` adds rough ground (``terrain.py``).  Angles are
-radians.  The geometry and masses are torchgrow's own (no model was
-adapted), dimensioned so that a 500-step episode of 0.01 s steps costs a few
-milliseconds of MuJoCo per candidate.
+Geometry, knee, armature, contacts and friction: docs/physics.md ("The bodies").
 """
 
 from __future__ import annotations
