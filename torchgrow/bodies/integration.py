@@ -1,34 +1,14 @@
 """System integration: a vision network selects which gait network reaches the legs (thesis 8.3, Fig. 8-10).
 
-The system is built from previously grown networks, frozen: the vision stage-1
-network (one pixel, 4 leg-pattern outputs, 8.2) and the biped walking and
-jumping networks (2 outputs each, 6.2, C.2).  An interface network is grown
-between them that acts as a 2-to-1 multiplexer: when the vision network sees
-the walking pattern (pixel OFF: its leg pattern ``walk``) the walking gait must
-reach the 2 output neurons, when it sees the other pattern (pixel ON:
-``retreat``) the jumping gait.  "The ES is not allowed to form connections from
-the new module to the previously evolved networks" (8.3): the earlier networks
-only feed the interface, so each runs exactly as it did alone, in its own
-dynamics -- the vision network answers its pixel in one swept step (8.2), the
-gait networks oscillate for ``steps`` steps -- and what they output is the
-interface network's input.  This body holds them and presents their output
-neurons to the interface network as its sensors, +1 when the neuron fires and -1
-when it does not, in this order: the vision network's outputs, then each gait
-network's outputs.
+Three frozen networks (vision 1x1, biped walk, biped jump) feed an interface
+network grown as a 2-to-1 multiplexer; their output neurons are its sensors
+(+1 fired, -1 not: vision's, then each gait's).  One pattern per gait
+(``n_patterns``), the interface swept within each step (``sweep``); fitness 1
+per output neuron and step that matches the selected gait (at most 2000).
+The networks come from earlier stages (``parts``) or ``networks``, each a
+``Part`` (``bodies.base``) made by ``torchgrow.growth.parts``.
 
-Evaluation: one pattern per gait (``n_patterns``), each ``steps`` steps with the
-vision input held; the interface modules are swept within each step (``sweep``),
-so the relay has no delay through the interface's own modules.  Fitness (8.3):
-1 for every output neuron at every step whose spike equals the selected gait
-network's corresponding output at that step; with 2 outputs, 500 steps and 2
-gaits the maximum is 2000 (thesis: 1997 with interface modules 2:4:3:5:2).
-
-The networks come from earlier stages of the same run (``parts``, bound when
-the interface stage starts) or are given directly (``networks``), so the body
-rebuilds from its ``settings()`` alone.  The body receives each network as a
-``Part`` (``bodies.base``): what it outputs when played, on a body or free
-running; ``torchgrow.growth.parts`` makes them from networks, network files or
-their dicts with the engine, so the bodies import neither engine nor io.
+The experiment, its stages, fitness and results: docs/reuse.md ("Integration").
 """
 
 from __future__ import annotations
