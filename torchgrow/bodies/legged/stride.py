@@ -1,32 +1,14 @@
 """The stride rules of the step-counting legs and their exact maxima (thesis 5.4, 6.2, Fig. 6-1).
 
-The thesis' own distance rule (5.4) pays a one-position shuffle at the edge of
-the contact band as much as a full stride.  For its MMM experiments of 6.2 the
-thesis modified the actuator (Fig. 6-1): "the leg joint is forced to move up to
-the knee lock reset point from the forward ground contact point before the robot
-propels its body forward on the next stride"; for 2 DOF (5.4) "when the leg is
-moving forward from the rear, it has to lift the second degree of freedom until
-the forward position is reached and then place it on the ground".
+The thesis' distance rule (5.4) pays a one-position shuffle as much as a full
+stride; its knee-lock reset (6.2, Fig. 6-1) and 2-DOF swing (5.4) do not.
+``knee_reset: R`` (1 DOF) and ``swing: full`` (2 DOF) arm and disarm each leg;
+a stroke (``LeggedBody.rollout``) counts only while its leg is armed, and legs
+start at 0, armed.  ``gait_max_fitness`` is the exact maximum of a gait under
+either rule (or none), by dynamic programming over each group's hip position
+and armed state (417 for the 50-position biped with the reset at 5).
 
-* ``knee_reset: R`` (1 DOF, the passive knee): a leg is *armed* when its hip
-  reaches position R or further forward; any forward move from behind R disarms
-  it (the knee unlocks on the way forward and locks again only at R).
-* ``swing: full`` (2 DOF): a forward move with the foot lifted from behind the
-  point disarms the leg; it is armed again when its hip reaches the forward
-  contact point ``lo`` (or ``knee_reset``, where set).  A foot put down before
-  that drags as any foot swung forward on the ground inside the band does.
-
-A stroke (5.4's rule, ``LeggedBody.rollout``) counts only while its leg is
-armed; legs start at 0, armed.  The shuffle no longer scores: after a stroke the
-leg must travel forward to R before its next one counts.
-
-``gait_max_fitness`` is the exact maximum of a gait under either rule (or none)
-by dynamic programming over each group's hip position and armed state.  The
-50-position biped with the reset at 5 has the maximum 417 (the thesis: "a
-maximum distance of 430 ... 14.25 complete strides"): the steady walk between 5
-and 40 scores 30 of every 35 steps (6/7, 428.6 in 500 steps), and the start costs
-about 12 more, since both legs start at 0 and a stroke counts only while the
-other leg really swings forward.
+The rules, the thesis quotes and the maxima: docs/strides.md.
 """
 
 from __future__ import annotations
