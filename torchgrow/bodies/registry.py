@@ -1,23 +1,13 @@
 """The body registry: torchgrow's own bodies, those registered from Python, those installed packages declare.
 
-A body is built by name (``make_body(name, **settings)``, what ``body.name`` of a
-config and a network file's ``body`` entry say).  Three ways in, none of which
-edits torchgrow:
+A body is built by name (``make_body(name, **settings)``).  Three ways in,
+none of which edits torchgrow: ``register_body(name, factory, params)``, an
+entry point in the group ``torchgrow.bodies`` (a module, a ``BodySpec`` or a
+factory), and torchgrow's own bodies.  ``params`` is the body's settings
+dataclass; the Hydra schema of ``body=<name>`` is derived from it
+(``torchgrow.config.schema``).
 
-* ``register_body(name, factory, params)`` from Python;
-* an entry point in the group ``torchgrow.bodies`` of an installed package, loaded
-  the first time the registry is asked for a name it does not know
-  (docs/tutorial.md): ``hopper = "my_bodies.hopper"`` names a module that calls
-  ``register_body`` when imported, ``hopper = "my_bodies.hopper:SPEC"`` a
-  ``BodySpec``, ``hopper = "my_bodies.hopper:Hopper"`` a factory without params;
-* torchgrow's own bodies, registered by ``torchgrow.bodies``.
-
-``params``, where a body has it, is a dataclass of the body's settings: its
-fields are the keys a config may set, with their defaults, and its
-``__post_init__`` checks them, in that one place; the factory receives the
-params object, and the Hydra schema of ``body=<name>`` is derived from it
-(``torchgrow.config.schema``).  Without params the factory takes the settings as
-keyword arguments.
+Registering a body, entry points and params: docs/tutorial.md (section 1).
 """
 
 from __future__ import annotations
