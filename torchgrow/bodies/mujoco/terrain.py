@@ -1,22 +1,13 @@
 """Rough ground for the physics bodies: seeded steps on a slope (thesis 5.5).
 
-The thesis deconstrains the robot's environment as well as its body (5.5); on
-the physics bodies that is the ground.  A terrain is drawn from one integer
-seed: two lanes of tiles (left and right of the robot's midline, so that the
-two sides of the body meet different heights), each tile ``cell`` metres long
-and raised to a height uniform in ``[0, bumps]``, from ``FLAT_START`` metres in
-front of the start to the end of the course, on a ground tilted by a slope
-uniform in ``[-slope, +slope]`` degrees about the lateral axis (positive:
-uphill; tilting gravity the other way is the same physics as tilting the
-ground).  Tiles are boxes: a heightfield cost MuJoCo 3.7 times the flat
-ground's time per step, boxes 1.2 times.  Every simulation of a batch has its
-own terrain: the tiles' heights (``geom_pos``) and gravity are per-simulation
-fields of one model.
+A terrain is drawn from one integer seed: two lanes of box tiles ``cell``
+metres long, heights uniform in ``[0, bumps]`` from ``FLAT_START`` on, on a
+slope uniform in ``[-slope, +slope]`` degrees; tile heights (``geom_pos``) and
+gravity are per-simulation fields of one model.  Training terrains come from
+``TerrainPlan.draw`` (seeds below ``HOLDOUT_BASE``), held-out ones have the
+seeds ``HOLDOUT_BASE + i``.
 
-Training terrains come from the run's generator (``TerrainPlan.draw``: seeds in
-``[0, HOLDOUT_BASE)``); the ``holdout`` terrains that score a finished network
-have the seeds ``HOLDOUT_BASE + i``, which no draw can give: they are never
-used in growth.
+The terrain, its costs and the held-out seeds: docs/physics.md ("Rough ground").
 """
 
 from __future__ import annotations
