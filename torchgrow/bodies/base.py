@@ -2,18 +2,13 @@
 
 A ``Body`` is its identity (``name``, ``describe``, ``settings``, ``params``),
 its interface (``n_actuators``, ``n_sensors``, ``steps``, ``max_fitness``) and
-its simulation: open loop, ``sensor_inputs(P)`` (T, P, S) up front and
-``rollout(fire)`` of the whole bool command sequence (T, P, A) -> ``Rollout``;
-or closed loop (``stepwise``), ``start(P)`` -> an ``Episode`` stepped one network
-step at a time (the base class's ``rollout`` replays commands through it).
-``vary`` and ``episodes`` draw the environments of a generation (5.5).
+its simulation: open loop (``sensor_inputs``, ``rollout`` -> ``Rollout``) or
+closed loop (``stepwise``, ``start`` -> ``Episode``); ``vary`` and
+``episodes`` draw a generation's environments (5.5).  ``legs`` is an optional
+``LegLayout`` (``layout.py``); ``Curriculum`` is the optional trait of
+patterns, sweeps and parts (8.2, 8.3, 7.5).
 
-``legs`` is an optional ``LegLayout`` (``layout.py``) that figures and reports
-read; films and reports dispatch on the body's class (``present.py``), figures
-in ``torchgrow.figures``.  ``Curriculum`` is the optional trait of a body whose
-evaluation has patterns (``n_patterns``), sweeps the modules (``sweep``), grows
-with the stage (``for_module``) or is built on earlier networks (``parts``,
-``bind``): 8.2, 8.3, 7.5.  The protocol in full: docs/architecture.md.
+Shapes, the trait and the presentation dispatch: docs/architecture.md ("Shapes and rules").
 """
 
 from __future__ import annotations

@@ -1,19 +1,12 @@
 """The dual-gait body: one network, several gaits, chosen by a switch input (thesis 7.5, Figs. 7-11, 7-12).
 
-7.5 evolves "a network which was capable of producing several gaits and
-switching between them" on a biped: walking and jumping.  Here the switch is a
-sensor the network hears: each gait is one input pattern (``n_patterns``), an
-independent evaluation of ``steps`` steps with fresh state in which the switch
-holds that gait's value -- for two gaits one sensor, +1 for the first gait
-(walk) and -1 for the second (jump); for more gaits one sensor per gait, +1 on
-the chosen one and -1 on the others.  Each evaluation is scored by the
-``LeggedBody`` of its gait (the same legs, actuators and fitness rule), and the
-fitness is the sum: the biped's walk (454) plus its jump (272) = 726 in range 1.
+The switch is a sensor the network hears: each gait is one input pattern
+(``n_patterns``), an independent evaluation of ``steps`` steps with the switch
+at that gait's value (two gaits: +1 walk, -1 jump).  Each is scored by the
+``LeggedBody`` of its gait and the fitness is the sum (454 + 272 = 726 in
+range 1); the network itself, not a relay outside it, produces the gait.
 
-The thesis relays two walk neurons and two jump neurons to the actuators by a
-switch outside the network ("the neurons are not directly connected to the
-actuator"); here the network itself must produce the chosen gait on the
-body's actuators, so the switching is the network's work.
+The switch, the scores and the thesis' runs: docs/reuse.md ("Dual gait").
 """
 
 from __future__ import annotations
