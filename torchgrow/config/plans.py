@@ -21,29 +21,12 @@ BASE_PLAN = (2, 2, 3)
 class GrowthPlan:
     """The module plan and stopping rules of the growth loop (thesis 5.6, 6.5).
 
-    ``module_sizes``: neurons per module, in order; None (the default) is
-    ``BASE_PLAN`` with every module that drives actuators widened to one neuron
-    per actuator (``torchgrow.config.validation`` resolves it: 2:2:3 on the biped, 4:2:3 on
-    the quadruped).  ``generations``: generations per *attempt* after its first
-    population, which counts as one more (so an attempt spans up to
-    ``generations + 1`` and a module with ``restarts`` up to
-    ``(restarts + 1) * (generations + 1)``, its records' ``generations``).
+    ``module_sizes`` (None: ``BASE_PLAN`` widened to the body), ``max_modules``,
+    ``default_size``, ``generations`` per attempt (after its first population),
+    ``patience``, ``module_patience``, ``restarts``, and the wiring flags
+    ``listen_first`` (8.3, 7.3), ``full_sensors`` and ``hear_sensors`` (8.2).
 
-    ``full_sensors``: the first module of a network hears every sensor through
-    connections that are always present, only their weights evolve (8.2).
-    ``hear_sensors``: every later module may hear the sensors too, whatever the
-    placement (8.2: "connections to other modules are determined by the EA");
-    by default only ``free`` placement lets a later module hear them.
-    ``max_modules: 0`` grows nothing (a stage that only loads or pastes a network).
-    ``restarts``: how many more times a module's ES starts afresh from a new random
-    population when an attempt ends (its ``generations`` spent, or ``module_patience``
-    generations without gain) below the body's maximum; the module keeps the best
-    genome of all its attempts.  0 (the default) is the thesis' single run per module.
-    ``listen_first``: the stage's first module hears the earlier network (as its
-    placement permits) but drives none of it, so it cannot modify the frozen
-    network's behaviour (8.3: "the ES is not allowed to form connections from the
-    new module to the previously evolved networks").  Meant for the module wired
-    to a deconstrained body's new actuators (7.3); later modules place as usual.
+    How attempts count, restarts and the flags: docs/architecture.md ("The plan").
     """
 
     module_sizes: tuple[int, ...] | None = None
