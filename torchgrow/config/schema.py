@@ -1,20 +1,14 @@
 """Dataclass schemas of every config group, registered in Hydra's ConfigStore (5.6).
 
-Hydra merges each YAML option onto its schema, so an unknown key or a value of
-the wrong type fails at composition, before any work, with Hydra's message
-naming the key and the value.  No schema is written by hand: each is derived
-(``schema_of``) from the frozen dataclass that owns the group's keys, their
-defaults and their checks, which ``torchgrow.config.validation.validate`` runs
-next (ranges and cross-field rules: alpha < 1, more children than zero, ...).
-The schemas live in the ConfigStore group ``schema/`` (``schema/body/<name>`` for
-each body registered with params: ``biped``, ``quadruped``, ``legged``, ``vision``,
-``dual_gait``, ``integration``, ``mujoco_quadruped``, ``mujoco_biped``, a user's own;
-``schema/neuron/{sadm,mmm,mp}``, ``schema/placement/placement``, ``schema/es/es``
-from ``MuPlusLambda``, ``schema/evaluator/evaluator``), so they do not show up as
-options of the groups they check; each YAML option names its schema in its
-defaults list (``- /schema/body/biped@_here_``), and ``torchgrow_schema`` types the
-top level (``growth`` from ``GrowthPlan``, ``checkpoint`` from ``CheckpointPlan``,
-``seed``, ``device``, ``quiet``, ``film``, ``resume`` from ``RunFlags``).
+Each schema is derived (``schema_of``) from the frozen dataclass that owns the
+group's keys, defaults and checks, so Hydra rejects an unknown key or a wrong
+type at composition; ``torchgrow.config.validation.validate`` runs the checks
+next.  The schemas live in the ConfigStore group ``schema/``
+(``schema/body/<name>``, ``schema/neuron/...``, ...); ``torchgrow_schema``
+types the top level.
+
+The groups, their schemas and how a YAML option names its own:
+docs/architecture.md ("Configuration").
 """
 
 from __future__ import annotations

@@ -24,19 +24,12 @@ from torchgrow.network.placement import Placement
 class Stage:
     """One stage of a deconstraint curriculum, fully resolved: its body, placement, plan and ES (5.5, 5.6).
 
-    Every field is filled by ``validate``: a stage entry that names no ``es`` or
-    ``neuron`` ranges has the run's.  ``es``: the stage's (mu + lambda) ES (the
-    run's, merged with the entry's own ``es``; 8.3 evolved its interface modules
-    1500 generations each).  ``init_ranges``: the initial neuron parameter
-    ranges (the run's, or the entry's own ``neuron`` ranges; the model stays the
-    run's).  ``isolated``: the stage grows a new controlling network (8.2: "a new
-    controlling network was evolved at each stage. Connections were not allowed
-    between the different stages"); the network grown so far is kept as a part,
-    under its last stage's name, for later bodies (8.3) and the run's files.
-    ``source``: the stage starts from this saved network file (frozen) instead of
-    an empty network (it needs ``isolated`` or to be the first stage).
-    ``copies``: the stage starts from this many copies of its starting network
-    (7.4, "copy and paste"); the actuators are the copies' outputs in order.
+    Every field is filled by ``validate`` (an entry without ``es`` or ``neuron``
+    ranges has the run's): ``es``, ``init_ranges``, ``isolated`` (a new network;
+    the one so far kept as a part, 8.2, 8.3), ``source`` (start from a saved
+    network file) and ``copies`` (start from copies of the network, 7.4).
+
+    The stage settings and their rules: docs/architecture.md ("Curriculum").
     """
 
     name: str

@@ -1,17 +1,13 @@
 """Config validation: turn a composed Hydra config into checked settings (thesis 5.3-5.6).
 
 Every value is checked before any work starts, and every stage is resolved
-here, once, into the frozen ``Stage`` objects of ``torchgrow.config.settings`` that
-every reader takes (no field is left to inherit).  Each key's default and its
-one check belong to its frozen dataclass (``RunFlags``, ``GrowthPlan``,
-``CheckpointPlan``, ``MuPlusLambda``, each body's params): validate builds them
-and turns their ``ValueError`` into a ``ConfigError`` that names the key, the
-value and what is allowed; what no one dataclass can check (unknown keys, the
-stages, the module plan against the body) is checked here.  The groups are
-``body`` (registry in ``torchgrow.bodies``), ``neuron`` (``torchgrow.network.neurons``:
-``name`` plus an initial range per parameter, inside the parameter's bounds),
-``placement`` (``free``, ``rear``, ``front``), ``es`` (``MuPlusLambda``), ``growth``
-(the module plan and stopping rules) and ``evaluator`` (``torchgrow.evaluator.check``).
+here, once, into the frozen ``Stage`` objects of ``torchgrow.config.settings``.
+Each key's dataclass (``RunFlags``, ``GrowthPlan``, ``CheckpointPlan``,
+``MuPlusLambda``, each body's params) owns its check; ``validate`` builds them,
+turns their ``ValueError`` into a ``ConfigError``, and checks what no one
+dataclass can (unknown keys, the stages, the module plan against the body).
+
+The groups and what each checks: docs/architecture.md ("Configuration").
 """
 
 from __future__ import annotations
