@@ -1,18 +1,13 @@
 """Batched evaluation: every candidate of a generation simulated at once (thesis 5.3, 5.4).
 
-One time loop over the evaluation's steps; inside it only whole-population tensor
-ops (no Python loop over candidates or neurons): one batched matrix product for
-the recurrent input, the neuron model's step, written straight into a
-preallocated output record.  At step k each neuron's input is
-``W_n y(k-1) + W_s x(k)`` (every neuron's output of the previous step and the
-sensors of this step; the sensor drive of all steps is one product before the
-loop).  The output neurons' spikes (output > 0.5) are then handed to the body,
-which scores the whole command sequence (open-loop bodies, see
-``torchgrow.bodies.base``).  A body with input patterns (8.2) adds the patterns
-as one more batch dimension; a body that sweeps (8.2) updates the modules one
-after another within each step.  A closed-loop (``stepwise``) body is stepped
-instead: each network step is followed by one batched body step, whose sensors
-the network hears at the next step (``run_closed_loop``).
+One time loop over the evaluation's steps, inside it only whole-population
+tensor ops: one batched matrix product for the input ``W_n y(k-1) + W_s x(k)``
+and the neuron model's step, written into a preallocated output record; the
+output spikes (output > 0.5) go to the body.  Input patterns (8.2) are one more
+batch dimension, a sweeping body's modules are updated one after another, and
+a ``stepwise`` body is stepped each network step (``run_closed_loop``).
+
+The shapes and rules: docs/architecture.md ("Shapes and rules").
 """
 
 from __future__ import annotations
