@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from torchgrow.bodies.base import Body, Episode, Rollout
 from torchgrow.bodies.dual import DualGaitBody
+from torchgrow.bodies.gym.body import GymBody
+from torchgrow.bodies.gym.params import GymParams
 from torchgrow.bodies.integration import IntegrationBody
 from torchgrow.bodies.legged.body import (
     ACTUATORS,
@@ -41,6 +43,7 @@ for _name, _factory in {
     register_body(_name, _factory)
 register_body("mujoco_quadruped", MujocoQuadruped, PhysicsParams)
 register_body("mujoco_biped", MujocoBiped, PhysicsParams)
+register_body("gym", GymBody, GymParams)  # any Gymnasium env with a Box observation (docs/gym.md)
 # "integration" is registered by torchgrow.growth.parts, which builds its parts with the engine (8.3)
 
 
@@ -57,6 +60,7 @@ __all__ = [
     "Body",
     "DualGaitBody",
     "Episode",
+    "GymBody",
     "MujocoBiped",
     "MujocoQuadruped",
     "PhysicsLegged",

@@ -150,6 +150,17 @@ class Body(ABC):
         """
         return self
 
+    def state_dict(self) -> dict[str, Any]:
+        """What the body carries from generation to generation (``vary``), for the run's checkpoint; none by default.
+
+        A body whose next generation depends on the states it visited (``body=gym``'s running observation
+        statistics) returns them as plain data, so that a resumed run continues to the same bytes.
+        """
+        return {}
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        """Take back what ``state_dict`` gave (a resumed run); an empty dict: the body as built (a fresh run)."""
+
     def sensor_inputs(self, batch: int, *, device: torch.device, dtype: torch.dtype) -> torch.Tensor | None:
         """Sensor values (T, P, n_sensors) over the evaluation, or None without sensors."""
         return None

@@ -92,8 +92,12 @@ def _begin(
         stage = settings.stages[state.stage]
         if stage.body.parts:
             bind_parts(stage.body, state.parts)
+        saved = state.body_state
+        stage.body.load_state_dict(saved.get("state", {}) if saved.get("stage") == state.stage else {})
         watch.stage_started(state.stage, stage)
         return state
+    for stage in settings.stages:  # a body reused from an earlier run starts as built
+        stage.body.load_state_dict({})
     net = network or ModularNetwork(neuron=settings.neuron.name, n_sensors=settings.body.n_sensors)
     state = GrowthState(network=net, max_fitness=settings.body.max_fitness)
     enter_stage(state, settings, 0)
@@ -161,6 +165,7 @@ class _Loop:
         assert cur is not None
         cur.wall_s += elapsed
         state.wall_s += elapsed
+        state.body_state = {"stage": state.stage, "state": self.body.state_dict()}
         self.watch.generation(self.step_no, cur.generations, cur.es, fitness, len(fitness) / max(elapsed, 1e-9))
         self.step_no += 1
         stage = self.settings.stages[state.stage]

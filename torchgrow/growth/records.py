@@ -119,7 +119,8 @@ class GrowthState:
     ``network`` (its frozen modules), ``best_fitness`` and ``max_fitness`` of the
     current stage's body, the per-module and per-stage history, counters, the
     module being evolved (``current``) and the networks of earlier isolated
-    stages (``parts``, 8.2).
+    stages (``parts``, 8.2).  ``body_state``: what the current stage's body carries from generation to
+    generation (``Body.state_dict``, under ``state``, with its ``stage``), checkpointed with the rest.
     """
 
     network: ModularNetwork
@@ -135,6 +136,7 @@ class GrowthState:
     stage: int = 0
     stages: list[StageRecord] = field(default_factory=list)
     parts: dict[str, ModularNetwork] = field(default_factory=dict)
+    body_state: dict[str, Any] = field(default_factory=dict)
 
     def stage_modules(self) -> list[ModuleRecord]:
         """The records of the modules grown in the current stage."""
@@ -152,6 +154,7 @@ class GrowthState:
             "stage": self.stage,
             "stages": [asdict(r) for r in self.stages],
             "parts": {name: network_to_dict(net) for name, net in self.parts.items()},
+            "body_state": self.body_state,
         }
 
     @classmethod
@@ -165,5 +168,6 @@ class GrowthState:
             stages=[StageRecord(**r) for r in data["stages"]],
             parts={k: network_from_dict(v, source=f"checkpoint part {k}") for k, v in data.get("parts", {}).items()},
             current=None if current is None else ModuleProgress.from_dict(current, device),
+            body_state=data.get("body_state", {}),
             **{k: data[k] for k in counters},
         )
