@@ -1,0 +1,16 @@
+# @package _global_
+# Gymnasium's Acrobot-v1 as a stepwise body (docs/gym.md): the network hears the 6 observations
+# (running statistics, updated once a generation) and drives 3 outputs, one per torque (-1, 0, +1):
+# the one that fired most over the 2 network steps of an environment step is applied (ties: the
+# lowest). SADM neurons, free placement, the physics ES (20 + 140). Fitness: the return (-1 a step
+# until the tip swings above the bar, at most 500 steps), the mean over 3 episodes drawn anew
+# each generation. Target (issue 25): a median >= -100 over seeds 0-4 on 100 held-out episodes.
+defaults:
+  - override /body: gym
+  - override /neuron: sadm
+  - override /placement: free
+  - override /es: physics
+
+body: {env_id: Acrobot-v1, episodes: 3, ticks: 2}
+growth: {module_sizes: [3, 2, 2], max_modules: 3, default_size: 2, generations: 20, patience: 2,
+         module_patience: 8, restarts: 0, full_sensors: true, hear_sensors: true}
