@@ -5,9 +5,11 @@
 # Fitness: the undiscounted return, the mean over `episodes` episodes. Needs torchgrow[gym].
 # Every setting, its default and its check: GymParams (torchgrow/bodies/gym/params.py):
 # env_id (required), episodes 1, ticks 1, obs_norm running, decode counter, window 10,
-# positions 20, max_steps null (the env's own), max_return null, vectorization sync.
+# positions 20, max_steps null (the env's own), max_return null, vectorization sync. env_id has
+# no default there; here CartPole-v1, so that `body=gym` alone composes: name yours with body.env_id=.
 defaults:
   - /schema/body/gym@_here_
   - _self_
 
 name: gym
+env_id: CartPole-v1

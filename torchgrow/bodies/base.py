@@ -160,6 +160,8 @@ class Body(ABC):
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
         """Take back what ``state_dict`` gave (a resumed run); an empty dict: the body as built (a fresh run)."""
+        if state:
+            raise ValueError(f"body {self.name!r} carries nothing across generations; got state {sorted(state)}")
 
     def sensor_inputs(self, batch: int, *, device: torch.device, dtype: torch.dtype) -> torch.Tensor | None:
         """Sensor values (T, P, n_sensors) over the evaluation, or None without sensors."""

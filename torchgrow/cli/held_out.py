@@ -54,7 +54,9 @@ def run(argv: list[str] | None = None, *, stream: TextIO | None = None) -> int:
         print(f"error: {err}", file=sys.stderr)
         return 2
     mean = sum(returns) / len(returns)
-    print(f"held-out return: {mean:.2f} (min {min(returns):g}, max {max(returns):g}, {len(returns)} episodes)", file=out)
+    print(
+        f"held-out return: {mean:.2f} (min {min(returns):g}, max {max(returns):g}, {len(returns)} episodes)", file=out
+    )
     return 0
 
 

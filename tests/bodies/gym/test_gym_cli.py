@@ -23,8 +23,8 @@ def _script(name: str, *args: str, cwd: Path) -> subprocess.CompletedProcess:
 @pytest.mark.integration
 def test_a_tiny_cartpole_run_replays_exactly_and_scores_on_held_out_episodes(tmp_path):
     run = tmp_path / "run"
-    tiny = ["+experiment=gym_cartpole", "body.max_steps=40", "es.mu=4", "es.lam=12", "growth.generations=2",
-            "growth.module_sizes=[2]", "growth.restarts=0", "film=false", "quiet=true", f"hydra.run.dir={run}"]  # fmt: skip
+    tiny = ["+experiment=gym_cartpole", "body.max_steps=40", "es.mu=4", "es.lam=12", "growth.generations=2"]
+    tiny += ["growth.module_sizes=[2]", "growth.restarts=0", "film=false", "quiet=true", f"hydra.run.dir={run}"]
     proc = _script("grow.py", *tiny, cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
     data = json.loads((run / "network.json").read_text())

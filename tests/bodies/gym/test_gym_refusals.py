@@ -58,8 +58,11 @@ def odd_envs():
         ({"env_id": "TorchgrowTupleAct-v0"}, "action space Tuple; expected Discrete or a flat Box"),
         ({"env_id": "CartPole-v1", "ticks": 0}, "ticks=0: expected an integer >= 1"),
         ({"env_id": ""}, "env_id='': expected a Gymnasium environment id"),
-        ({"env_id": "CartPole-v1", "obs_norm": "bounds"}, "obs_norm=bounds: CartPole-v1's observation bounds are "
-         "infinite in dimensions [1, 3]; expected finite bounds"),  # fmt: skip
+        (
+            {"env_id": "CartPole-v1", "obs_norm": "bounds"},
+            "obs_norm=bounds: CartPole-v1's observation bounds are "
+            "infinite in dimensions [1, 3]; expected finite bounds",
+        ),
         ({"env_id": "CartPole-v1", "max_steps": 501}, "max_steps=501: expected at most CartPole-v1's own limit, 500"),
         ({"env_id": "Pendulum-v1", "decode": "pwm"}, "decode='pwm': expected one of counter, rate"),
     ],

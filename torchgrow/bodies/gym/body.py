@@ -79,7 +79,8 @@ class GymBody(Body):
         box = gym.spaces.Box
         if not isinstance(obs_space, box) or len(obs_space.shape) != 1:
             raise ValueError(
-                f"env_id={p.env_id!r}: observation space {_space(obs_space)}; expected a flat Box (one value per sensor)"
+                f"env_id={p.env_id!r}: observation space {_space(obs_space)}; "
+                "expected a flat Box (one value per sensor)"
             )
         self.obs_low = obs_space.low.astype(np.float64)
         self.obs_high = obs_space.high.astype(np.float64)
@@ -100,9 +101,7 @@ class GymBody(Body):
                 raise ValueError(f"env_id={p.env_id!r}: action bounds are infinite; expected a Box with finite bounds")
             self.n_actuators = int(act_space.shape[0])
         else:
-            raise ValueError(
-                f"env_id={p.env_id!r}: action space {_space(act_space)}; expected Discrete or a flat Box"
-            )
+            raise ValueError(f"env_id={p.env_id!r}: action space {_space(act_space)}; expected Discrete or a flat Box")
         limit = spec.max_episode_steps
         if p.max_steps is None and limit is None:
             raise ValueError(f"max_steps=null: {p.env_id} has no max_episode_steps; expected max_steps set")
