@@ -162,3 +162,15 @@ def test_kill_and_resume_give_the_same_network_file_with_its_statistics():
     settings.body.load_state_dict({})  # as a new process would build it
     resumed = grow_network(settings, resume=(GrowthState.from_dict(data["state"], "cpu"), data["rng"]))
     assert _file(resumed, settings) == full
+
+
+def test_only_the_generations_growth_scores_count_in_the_statistics():
+    body = make_body("gym", env_id="CartPole-v1", max_steps=20)
+    drawn = body.vary(torch.Generator().manual_seed(1))
+    fire = torch.ones(body.steps, 2, 2, dtype=torch.bool)
+    drawn.rollout(fire)
+    gathered = body.state_dict()
+    assert gathered["stats"]["new_count"] > 0
+    body.rollout(fire)  # the body itself (the figures, a replay) and a held-out copy add nothing
+    body.with_seeds((GROWTH_SEEDS, GROWTH_SEEDS + 1)).rollout(fire)
+    assert body.state_dict() == gathered

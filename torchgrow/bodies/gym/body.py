@@ -120,6 +120,7 @@ class GymBody(Body):
         self._initial = p
         self._latest = _Latest(RunningStats(self.n_sensors), p)
         self._own: GymParams | None = None  # a drawn copy's params, frozen for its generation
+        self._growth = False  # a copy ``vary`` drew: growth scores it, so its states count in the statistics
         self._envs: dict[int, Any] = {}
 
     # --- the params as of now: a drawn copy's own, else the last draw's (what the network file records) ---
@@ -151,7 +152,7 @@ class GymBody(Body):
                 p = replace(p, obs_mean=tuple(mean.tolist()), obs_std=tuple(std.tolist()))
         latest.params = p
         body = copy.copy(self)
-        body._own = p
+        body._own, body._growth = p, True
         return body
 
     def state_dict(self) -> dict[str, Any]:
@@ -182,7 +183,7 @@ class GymBody(Body):
         seeds = tuple(int(s) for s in seeds)
         body = copy.copy(self)
         body._own = replace(self.params, episodes=len(seeds), seeds=seeds)
-        body.episodes, body.mode, body._envs = len(seeds), "sync", {}
+        body.episodes, body.mode, body._envs, body._growth = len(seeds), "sync", {}, False
         return body
 
     def __getstate__(self) -> dict:
@@ -231,7 +232,7 @@ class GymEpisode(Episode):
         self.body, self.device, self.dtype = body, device, dtype
         p = body.params
         self.p = p
-        self.collect = body._own is not None and p.obs_norm == "running"  # a drawn copy: growth scores it
+        self.collect = body._growth and p.obs_norm == "running"
         self.mean = np.array(p.obs_mean) if p.obs_mean is not None else np.zeros(body.n_sensors)
         self.std = np.array(p.obs_std) if p.obs_std is not None else np.ones(body.n_sensors)
         if body.discrete:
