@@ -174,3 +174,19 @@ def test_only_the_generations_growth_scores_count_in_the_statistics():
     body.rollout(fire)  # the body itself (the figures, a replay) and a held-out copy add nothing
     body.with_seeds((GROWTH_SEEDS, GROWTH_SEEDS + 1)).rollout(fire)
     assert body.state_dict() == gathered
+
+
+def test_the_envs_own_vector_resets_the_whole_vector_with_the_first_seed():
+    body = make_body("gym", env_id="CartPole-v1", seeds=[9], vectorization="vector_entry_point", obs_norm="none")
+    fire = torch.zeros(body.steps, 6, 2, dtype=torch.bool)
+    fire[..., 0] = True
+    got = body.rollout(fire).fitness
+    env = gymnasium.make_vec("CartPole-v1", num_envs=6, vectorization_mode="vector_entry_point")
+    env.reset(seed=9)
+    total, over = np.zeros(6), np.zeros(6, dtype=bool)
+    while not over.all():
+        _, reward, terminated, truncated, _ = env.step(np.zeros(6, dtype=np.int64))
+        total += np.where(over, 0.0, reward)
+        over |= terminated | truncated
+    assert got.tolist() == total.tolist()
+    assert len(set(total.tolist())) > 1  # one seed for the vector: the copies start apart

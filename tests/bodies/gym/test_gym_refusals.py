@@ -65,6 +65,10 @@ def odd_envs():
         ),
         ({"env_id": "CartPole-v1", "max_steps": 501}, "max_steps=501: expected at most CartPole-v1's own limit, 500"),
         ({"env_id": "Pendulum-v1", "decode": "pwm"}, "decode='pwm': expected one of counter, rate"),
+        (
+            {"env_id": "Acrobot-v1", "vectorization": "vector_entry_point"},
+            "vectorization=vector_entry_point: Acrobot-v1 has none; expected sync",
+        ),
     ],
 )
 def test_a_body_it_cannot_build_is_refused_in_one_line(odd_envs, settings, line):
