@@ -13,7 +13,7 @@ from torchgrow.report.modules import module_table
 
 EXPERIMENTS = Path(__file__).resolve().parents[2] / "conf" / "experiment"
 CONFIGS = sorted(p.stem for p in EXPERIMENTS.glob("*.yaml"))
-THESIS_CONFIGS = [n for n in CONFIGS if not n.startswith("mujoco_")]  # physics: beyond the thesis, no claim
+THESIS_CONFIGS = [n for n in CONFIGS if not n.startswith(("mujoco_", "gym_"))]  # physics, Gymnasium: no claim
 
 
 def header_comment(name: str) -> str:
