@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from torchgrow.bodies.base import Body, Curriculum, Episode, Rollout
 from torchgrow.bodies.dual import DualGaitBody, DualGaitParams
+from torchgrow.bodies.gym.body import GymBody
+from torchgrow.bodies.gym.params import GymParams
 from torchgrow.bodies.integration import IntegrationBody, IntegrationParams
 from torchgrow.bodies.layout import LegLayout
 from torchgrow.bodies.legged.body import (
@@ -41,6 +43,7 @@ register_body("vision", VisionBody, VisionParams)
 register_body("dual_gait", DualGaitBody, DualGaitParams)
 register_body("mujoco_quadruped", MujocoQuadruped, PhysicsParams)
 register_body("mujoco_biped", MujocoBiped, MudskipperParams)
+register_body("gym", GymBody, GymParams)  # any Gymnasium env with a Box observation (docs/gym.md)
 register_body("integration", IntegrationBody, IntegrationParams)
 # torchgrow.growth.parts registers "integration" again with a factory that makes parts of network files and
 # dicts with the engine (8.3); here its networks, where given, must be parts already
@@ -62,6 +65,8 @@ __all__ = [
     "DualGaitBody",
     "DualGaitParams",
     "Episode",
+    "GymBody",
+    "GymParams",
     "LegLayout",
     "MudskipperParams",
     "MujocoBiped",
