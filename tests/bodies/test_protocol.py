@@ -23,7 +23,7 @@ from torchgrow.bodies import (
     has_scene,
     registry,
 )
-from torchgrow.bodies.base import Body, Rollout
+from torchgrow.bodies.base import Body, Rollout, Stateful, body_state, restore_body_state
 from torchgrow.bodies.legged.gait import gait_metrics
 from torchgrow.growth.stage import module_body
 
@@ -46,6 +46,7 @@ PROTOCOL = {
     "describe",
 }
 CURRICULUM = {"n_patterns", "sweep", "parts", "for_module", "bind"}
+STATEFUL = {"state_dict", "load_state_dict"}
 
 
 class Counter(Body):
@@ -69,6 +70,7 @@ def _members(cls: type) -> set[str]:
 def test_the_body_protocol_is_its_core_and_the_curriculum_trait_holds_the_rest():
     assert _members(Body) == PROTOCOL
     assert _members(Curriculum) == CURRICULUM and not CURRICULUM & _members(Body)
+    assert _members(Stateful) == STATEFUL and not STATEFUL & _members(Body)
     for gone in ("groups", "lift_pulse", "leg_range", "full_range", "figure", "film", "has_scene", "report"):
         assert not hasattr(Body, gone), gone
 
@@ -184,3 +186,11 @@ def test_a_run_on_a_body_without_legs_or_trait_writes_its_figures_and_no_gait(tm
     assert (run / "legs.png").stat().st_size > 1000 and (run / "fitness.png").stat().st_size > 1000
     assert "gait" not in summary and "gait" not in json.loads((run / "summary.json").read_text())
     assert not (run / "film").exists() and not (run / "film.png").exists()
+
+
+def test_a_body_without_the_stateful_trait_carries_nothing_and_refuses_state():
+    body = Counter()
+    assert body_state(body) == {}
+    restore_body_state(body, {})  # a fresh run: nothing to take back
+    with pytest.raises(ValueError, match="counter_body.*carries nothing"):
+        restore_body_state(body, {"stats": [1.0]})

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from torchgrow.bodies.base import Body, Curriculum, Episode, Rollout
+from torchgrow.bodies.base import Body, Curriculum, Episode, Rollout, Stateful
 from torchgrow.bodies.dual import DualGaitBody, DualGaitParams
 from torchgrow.bodies.gym.body import GymBody
 from torchgrow.bodies.gym.params import GymParams
@@ -79,6 +79,7 @@ __all__ = [
     "Quadruped",
     "QuadrupedParams",
     "Rollout",
+    "Stateful",
     "VisionBody",
     "VisionParams",
     "gait_max_fitness",

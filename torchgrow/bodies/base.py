@@ -118,19 +118,6 @@ class Body(ABC):
         """
         return self
 
-    def state_dict(self) -> dict[str, Any]:
-        """What the body carries from generation to generation (``vary``), for the run's checkpoint; none by default.
-
-        A body whose next generation depends on the states it visited (``body=gym``'s running observation
-        statistics) returns them as plain data, so that a resumed run continues to the same bytes.
-        """
-        return {}
-
-    def load_state_dict(self, state: dict[str, Any]) -> None:
-        """Take back what ``state_dict`` gave (a resumed run); an empty dict: the body as built (a fresh run)."""
-        if state:
-            raise ValueError(f"body {self.name!r} carries nothing across generations; got state {sorted(state)}")
-
     def sensor_inputs(self, batch: int, *, device: torch.device, dtype: torch.dtype) -> torch.Tensor | None:
         """Sensor values (T, P, n_sensors) over the evaluation, or None without sensors."""
         return None
@@ -206,3 +193,33 @@ class Curriculum(Body):
         """
         if self.parts:
             raise NotImplementedError(f"body {self.name!r} names parts {list(self.parts)} but cannot bind them")
+
+
+class Stateful(Body):
+    """An optional trait: a body that carries state from generation to generation (``vary``), 5.5.
+
+    ``body=gym``'s running observation statistics are such state.  The growth loop saves ``state_dict``
+    after every generation into the run's checkpoint and gives it back with ``load_state_dict`` on resume,
+    so a resumed run continues to the same bytes; a body without the trait carries nothing.
+    """
+
+    @abstractmethod
+    def state_dict(self) -> dict[str, Any]:
+        """What the body carries to its next generation, as plain data for the run's checkpoint."""
+
+    @abstractmethod
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        """Take back what ``state_dict`` gave (a resumed run); an empty dict: the body as built (a fresh run)."""
+
+
+def body_state(body: Body) -> dict[str, Any]:
+    """The state ``body`` carries across generations: its ``state_dict`` if it is ``Stateful``, else none."""
+    return body.state_dict() if isinstance(body, Stateful) else {}
+
+
+def restore_body_state(body: Body, state: dict[str, Any]) -> None:
+    """Give ``body`` back the state ``body_state`` took (empty: as built); a body without the trait takes none."""
+    if isinstance(body, Stateful):
+        body.load_state_dict(state)
+    elif state:
+        raise ValueError(f"body {body.name!r} carries nothing across generations; got state {sorted(state)}")

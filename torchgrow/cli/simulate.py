@@ -1,18 +1,10 @@
 """``torchgrow-simulate`` / ``python scripts/simulate.py NETWORK_FILE [KEY=VALUE ...]`` (thesis appendix E).
 
-The thesis' "Simulate Network": load a saved network, run it on the body it was
-grown for (the body recorded in the file, changed by ``KEY=VALUE`` overrides
-such as ``body.actuator=50`` or ``steps=1000``), print the fitness and the
-body's gait measurements (``body_report``, one ``gait:`` line: a legged body's
-strokes, stride or shuffle; a physics body's speed and power strokes) and write
-the figures of the simulation: the leg trace, and for a physics body a
-filmstrip PNG and GIF (``<name>_film.png``, ``.gif``; ``--no-film`` skips
-them, and a machine without OpenGL prints the one-line reason instead).
-
-The leg trace is written to ``--out`` or, by default, beside the network file
-as ``<name>_legs.png``; an existing file is never overwritten (the default
-picks a free name, an explicit ``--out`` that exists is refused).  Errors (a
-missing or malformed file, a bad override) print one line and exit with 2.
+The thesis' "Simulate Network": load a saved network, run it on the body
+recorded in the file (changed by ``KEY=VALUE`` overrides), print the fitness
+and the body's gait measurements, and write the leg trace (and a physics
+body's filmstrip) without overwriting anything.  What it prints and writes,
+and its errors: docs/dashboard.md, ``scripts/simulate.py``.
 """
 
 from __future__ import annotations

@@ -18,7 +18,7 @@ from collections.abc import Sequence
 
 import torch
 
-from torchgrow.bodies.base import Curriculum
+from torchgrow.bodies.base import Curriculum, body_state, restore_body_state
 from torchgrow.config.settings import Settings
 from torchgrow.evaluator import Scorer, open_evaluator
 from torchgrow.evolve.genome import GenomeSpec
@@ -82,11 +82,11 @@ def _begin(
         if isinstance(stage.body, Curriculum) and stage.body.parts:
             bind_parts(stage.body, state.parts)
         saved = state.body_state
-        stage.body.load_state_dict(saved.get("state", {}) if saved.get("stage") == state.stage else {})
+        restore_body_state(stage.body, saved.get("state", {}) if saved.get("stage") == state.stage else {})
         watch.stage_started(state.stage, stage)
         return state
     for stage in settings.stages:  # a body reused from an earlier run starts as built
-        stage.body.load_state_dict({})
+        restore_body_state(stage.body, {})
     net = network or ModularNetwork(neuron=settings.neuron.name, n_sensors=settings.body.n_sensors)
     state = GrowthState(network=net, max_fitness=settings.body.max_fitness)
     enter_stage(state, settings, 0)
@@ -154,7 +154,7 @@ class _Loop:
         assert cur is not None
         cur.wall_s += elapsed
         state.wall_s += elapsed
-        state.body_state = {"stage": state.stage, "state": self.body.state_dict()}
+        state.body_state = {"stage": state.stage, "state": body_state(self.body)}
         self.watch.generation(self.step_no, cur.generations, cur.es, fitness, len(fitness) / max(elapsed, 1e-9))
         self.step_no += 1
         stage = self.settings.stages[state.stage]

@@ -1,21 +1,12 @@
 """``body=gym``: any Gymnasium environment with a Box observation and a Box or Discrete action (5.4, 5.5).
 
-The population is one Gymnasium vector environment of P x ``episodes`` copies
-(``gymnasium.make_vec``: the env's own vector entry point where it has one, else
-``sync``), stepped closed loop (``stepwise``): the network hears the scaled
-observation (``normalise.py``) through the ordinary sensor wiring for ``ticks``
-network steps, its output neurons' spikes over those steps are decoded into one
-action (``decode.py``), and the environment takes one step.  ``steps`` is
-``max_steps * ticks`` network steps.
-
-Fitness is the undiscounted return, the mean over ``episodes`` episodes whose
-reset seeds ``vary`` draws from the run's generator once a generation, the same
-for every candidate (copy j of each candidate resets with seed j; with the
-env's own vector entry point, which takes one seed for the whole vector, the
-vector resets with the first seed and draws every copy's start from it).  A
-copy whose episode has terminated or been truncated is done (``Episode.done``):
-everything after its first end is ignored, whatever the vector env's autoreset
-does with it.  docs/gym.md gives every option.
+The population is one Gymnasium vector environment of P x ``episodes`` copies,
+stepped closed loop: the network hears the scaled observation (``normalise.py``)
+for ``ticks`` network steps, its spikes are decoded into one action
+(``decode.py``), and the environment steps.  Fitness is the undiscounted return,
+the mean over ``episodes`` episodes whose reset seeds ``vary`` draws once a
+generation; a finished copy is done (``Episode.done``).  The loop, seeds, done
+copies and every option: docs/gym.md.
 """
 
 from __future__ import annotations
@@ -27,7 +18,7 @@ from typing import Any
 import numpy as np
 import torch
 
-from torchgrow.bodies.base import Body, Episode, Rollout
+from torchgrow.bodies.base import Episode, Rollout, Stateful
 from torchgrow.bodies.gym.decode import CounterDecoder, RateDecoder, WinnerDecoder
 from torchgrow.bodies.gym.normalise import RunningStats, scale_bounds, scale_running
 from torchgrow.bodies.gym.params import GROWTH_SEEDS, GymParams
@@ -53,7 +44,7 @@ class _Latest:
     params: GymParams
 
 
-class GymBody(Body):
+class GymBody(Stateful):
     """A Gymnasium environment as a stepwise body: observations in, spikes decoded into actions out (5.4)."""
 
     name = "gym"

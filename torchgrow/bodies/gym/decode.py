@@ -1,18 +1,11 @@
 """Actions read from the output neurons' spikes, for P copies at once (thesis 5.4; docs/gym.md).
 
 Each decoder hears one network step's spikes (``push``, (P, n_outputs) bool) and
-gives the environment's action at the end of a block of ``ticks`` steps
-(``action``):
-
-* ``WinnerDecoder`` (a Discrete action of n choices, one output per choice): the
-  choice whose output fired most over the block; ties go to the lowest index.
-* ``CounterDecoder`` (a Box action, one output per dimension): the thesis' pulse
-  actuator (5.4, Fig. 5-9) of ``positions`` positions N, moved one position up
-  on a step its output fires and one down otherwise, clipped to [0, N]; position
-  c is the action ``low + (high - low) c / N``.  It starts at N // 2.
-* ``RateDecoder`` (a Box action, one output per dimension): the share of the
-  last ``window`` network steps W on which the output fired, s / W, mapped onto
-  [low, high]; steps before the first count as silent.
+gives the action at the end of a block of ``ticks`` steps (``action``):
+``WinnerDecoder`` (Discrete: the most-fired output, ties to the lowest index),
+``CounterDecoder`` (Box: the thesis' pulse actuator of N positions mapped onto
+[low, high]) and ``RateDecoder`` (Box: the firing share over the last W steps).
+Their rules in the thesis' terms: docs/gym.md, Actions out.
 """
 
 from __future__ import annotations
