@@ -172,6 +172,7 @@ def test_the_cpg_refuses_a_body_without_legs_naming_itself():
     assert unsupported(FlatLegs()) is None
 
 
+@pytest.mark.integration  # MuJoCo physics
 def test_a_tiny_mujoco_run_is_finite_within_budget_and_seeded():
     pytest.importorskip("mujoco")
     pytest.importorskip("cma")

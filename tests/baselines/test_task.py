@@ -49,6 +49,7 @@ def test_the_mujoco_trot_has_no_known_maximum():
     assert (task.grown_size, task.plan_budget) == (10, 4 * (20 + 140 + 40 * 140))
 
 
+@pytest.mark.integration  # MuJoCo physics
 @pytest.mark.parametrize("method", ["grow", "fixed_es", "cmaes", "neat", "cpg"])
 def test_every_method_evaluates_on_the_mujoco_trot(method):
     pytest.importorskip("mujoco")

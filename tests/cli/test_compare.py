@@ -16,6 +16,8 @@ from torchgrow.baselines import DEFAULT_METHODS, METHODS, load_task
 from torchgrow.cli import compare as compare_cli
 from torchgrow.cli.compare import OUTPUTS, plan, run, worker_overrides
 
+pytestmark = pytest.mark.integration  # runs in spawned joblib workers and on Ray
+
 ROOT = Path(__file__).resolve().parents[2]
 
 

@@ -23,6 +23,7 @@ def _rows(path: Path) -> list[dict[str, str]]:
     return [{k: v for k, v in r.items() if k != "wall_s"} for r in csv.DictReader(io.StringIO(path.read_text()))]
 
 
+@pytest.mark.integration  # a local Ray
 def test_the_ray_backend_gives_the_rows_of_one_run_at_a_time(tmp_path):
     ray = pytest.importorskip("ray", reason="ray is not installed (pip install -e '.[dev]' installs it)")
     assert run([*WORDS, f"out={tmp_path / 'one'}"], stream=io.StringIO()) == 0

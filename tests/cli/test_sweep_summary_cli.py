@@ -18,6 +18,8 @@ import yaml
 from tests.conftest import HANG_GUARD_S
 from torchgrow.cli.sweep_summary import OUTPUTS, run
 
+pytestmark = pytest.mark.integration  # a Hydra multirun of scripts/grow.py in a subprocess
+
 ROOT = Path(__file__).resolve().parents[2]
 LAUNCHERS = ROOT / "conf" / "hydra" / "launcher"
 

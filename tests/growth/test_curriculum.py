@@ -97,7 +97,10 @@ def test_stages_cannot_remove_actuators_and_are_validated():
         _settings([{"bodies": {}}])
 
 
-EXPERIMENTS = sorted(p.stem for p in (CONF / "experiment").glob("*.yaml"))
+EXPERIMENTS = [
+    pytest.param(name, marks=pytest.mark.integration) if name.startswith("mujoco_") else name  # MuJoCo physics
+    for name in sorted(p.stem for p in (CONF / "experiment").glob("*.yaml"))
+]
 
 
 @pytest.mark.parametrize("name", EXPERIMENTS)
