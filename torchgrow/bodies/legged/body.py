@@ -179,13 +179,7 @@ class LeggedBody(Body):
             "positions": self.actuator.positions,
             "contact": [lo, hi],
         }
-        if self.rule is not None:  # only where set: the thesis-rule bodies' files stay as they were
-            out.update(self._stride_settings())
-        if self.sensors:
-            out["sensors"] = list(self.sensors)
-        if self._max is not None:
-            out["max_fitness"] = self._max
-        return out
+        return out | self._optional_settings()
 
     def settings(self) -> dict:
         """The keyword arguments that rebuild this body (``make_body(name, **settings)``)."""
@@ -198,6 +192,14 @@ class LeggedBody(Body):
             "steps": self.steps,
             "lift_pulse": self.legs.lift_pulse,
         }
+        return out | self._optional_settings()
+
+    def _optional_settings(self) -> dict:
+        """The keys a body records only where set (5.4, 6.2): stride rules, sensors, a given maximum.
+
+        Only where set, so the thesis-rule bodies' files stay as they were.
+        """
+        out: dict[str, Any] = {}
         if self.rule is not None:
             out.update(self._stride_settings())
         if self.sensors:
