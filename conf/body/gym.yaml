@@ -5,7 +5,7 @@
 # Fitness: the undiscounted return, the mean over `episodes` episodes. Needs torchgrow[gym].
 # Every setting, its default and its check: GymParams (torchgrow/bodies/gym/params.py):
 # env_id (required), episodes 1, ticks 1, obs_norm running, decode counter, window 10,
-# positions 20, max_steps null (the env's own), max_return null, vectorization sync. env_id has
+# positions 20, max_steps null (the env's own), max_return null, vectorization auto. env_id has
 # no default there; here CartPole-v1, so that `body=gym` alone composes: name yours with body.env_id=.
 defaults:
   - /schema/body/gym@_here_

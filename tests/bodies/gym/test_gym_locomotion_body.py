@@ -9,28 +9,13 @@ import torch
 gymnasium = pytest.importorskip("gymnasium")
 pytest.importorskip("mujoco")
 
+from tests.bodies.gym.candidates import scores  # noqa: E402
 from torchgrow.bodies import make_body  # noqa: E402
 from torchgrow.bodies.gym.locomotion.vector import BatchedVector  # noqa: E402
-from torchgrow.engine import simulate  # noqa: E402
-from torchgrow.evolve.es import MuPlusLambda  # noqa: E402
-from torchgrow.evolve.genome import GenomeSpec  # noqa: E402
-from torchgrow.network.modular import ModularNetwork  # noqa: E402
-from torchgrow.network.placement import Placement  # noqa: E402
 
 pytestmark = pytest.mark.integration  # MuJoCo physics
 
 CPU = torch.device("cpu")
-
-
-def _scores(env_id: str, mode: str, **settings) -> tuple[torch.Tensor, torch.Tensor]:
-    """Returns and lengths of the same 6 random candidates (one module, a neuron per actuator) in ``mode``."""
-    body = make_body("gym", env_id=env_id, vectorization=mode, **settings)
-    g = torch.Generator().manual_seed(3)
-    net = ModularNetwork(neuron="sadm", n_sensors=body.n_sensors)
-    spec = GenomeSpec(net, Placement("free"), body.n_actuators + 1, body.n_actuators)
-    pop = MuPlusLambda(mu=1, lam=5, status_init_p=0.5).init(spec, g, CPU)
-    sim = simulate(spec.decode(pop), spec.model, body)
-    return sim.fitness, sim.extras["length"]
 
 
 @pytest.mark.parametrize(
@@ -41,18 +26,19 @@ def _scores(env_id: str, mode: str, **settings) -> tuple[torch.Tensor, torch.Ten
     ],
 )
 def test_batch_scores_the_same_candidates_on_the_same_seeds_exactly_as_sync(env_id, settings):
-    got, got_len = _scores(env_id, "batch", **settings)
-    want, want_len = _scores(env_id, "sync", **settings)
+    got, got_len = scores(env_id, "batch", **settings)
+    want, want_len = scores(env_id, "sync", **settings)
     assert torch.equal(got, want) and torch.equal(got_len, want_len)
     assert len(set(got.tolist())) > 1  # the candidates differ
     if env_id == "Hopper-v5":  # some episodes end by termination, before max_steps
         assert bool((got_len < settings["max_steps"]).any())
 
 
-def test_auto_resolves_to_batch_for_locomotion_and_sync_otherwise():
+def test_auto_resolves_to_batch_for_the_envs_reproduced_and_sync_otherwise():
     assert make_body("gym", env_id="Swimmer-v5").describe()["vectorization"] == "batch"
     assert make_body("gym", env_id="Swimmer-v5").kwargs()["vectorization"] == "batch"
-    assert make_body("gym", env_id="CartPole-v1").describe()["vectorization"] == "sync"
+    assert make_body("gym", env_id="CartPole-v1").describe()["vectorization"] == "batch"
+    assert make_body("gym", env_id="CartPole-v1", vectorization="sync").describe()["vectorization"] == "sync"
     assert make_body("gym", env_id="Swimmer-v5", vectorization="sync").describe()["vectorization"] == "sync"
 
 

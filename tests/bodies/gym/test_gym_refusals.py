@@ -37,6 +37,7 @@ ODD = {
     "TorchgrowDictObs-v0": (spaces.Dict({"a": BOX}), spaces.Discrete(2)),
     "TorchgrowImageObs-v0": (spaces.Box(0, 255, (8, 8, 3), np.uint8), spaces.Discrete(2)),
     "TorchgrowTupleAct-v0": (BOX, spaces.Tuple((spaces.Discrete(2), spaces.Discrete(3)))),
+    "TorchgrowPlain-v0": (BOX, BOX),  # drivable, but no batch of torchgrow's reproduces it
 }
 
 
@@ -70,9 +71,10 @@ def odd_envs():
             "vectorization=vector_entry_point: Acrobot-v1 has none; expected sync",
         ),
         (
-            {"env_id": "CartPole-v1", "vectorization": "batch"},
-            "vectorization=batch: CartPole-v1 is not a MuJoCo locomotion env reproduced on mujoco.batch; "
-            "expected one of Swimmer-v5, Hopper-v5, HalfCheetah-v5, Walker2d-v5, Ant-v5",
+            {"env_id": "TorchgrowPlain-v0", "vectorization": "batch"},
+            "vectorization=batch: TorchgrowPlain-v0 is not an env torchgrow reproduces in a batch; "
+            "expected one of Swimmer-v5, Hopper-v5, HalfCheetah-v5, Walker2d-v5, Ant-v5, CartPole-v1, Acrobot-v1, "
+            "Pendulum-v1, MountainCar-v0, MountainCarContinuous-v0 (or vectorization sync or auto)",
         ),
         (
             {"env_id": "Swimmer-v5", "vectorization": "threads"},

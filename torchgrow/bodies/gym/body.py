@@ -19,13 +19,16 @@ import numpy as np
 import torch
 
 from torchgrow.bodies.base import Episode, Rollout, Stateful
+from torchgrow.bodies.gym.classic import CLASSIC
 from torchgrow.bodies.gym.decode import CounterDecoder, RateDecoder, WinnerDecoder
 from torchgrow.bodies.gym.normalise import RunningStats, scale_bounds, scale_running
 from torchgrow.bodies.gym.params import GROWTH_SEEDS, GymParams
 from torchgrow.bodies.present import fitness_name
 
 LOCOMOTION_IDS = ("Swimmer-v5", "Hopper-v5", "HalfCheetah-v5", "Walker2d-v5", "Ant-v5")
-"""The ids ``vectorization: batch`` serves (``torchgrow.bodies.gym.locomotion.ENV_IDS``, without importing MuJoCo)."""
+"""The MuJoCo ids ``vectorization: batch`` serves (``locomotion.ENV_IDS``, without importing MuJoCo)."""
+BATCHED_IDS = LOCOMOTION_IDS + tuple(CLASSIC)
+"""Every id ``vectorization: batch`` serves: the locomotion envs on ``mujoco.batch``, classic control in numpy."""
 
 NEEDS = "body=gym needs Gymnasium: pip install -e '.[gym]'"
 
@@ -37,16 +40,16 @@ def _gymnasium() -> Any:
 
 
 def resolve_vectorization(mode: str, env_id: str) -> str:
-    """The vectorization ``mode`` means for ``env_id``: ``auto`` is ``batch`` for a locomotion id, else ``sync``.
+    """The vectorization ``mode`` means for ``env_id``: ``auto`` is ``batch`` for an id reproduced, else ``sync``.
 
     Beyond the thesis.  ``batch`` on any other id is refused in one line naming the ids it serves.
     """
     if mode == "auto":
-        return "batch" if env_id in LOCOMOTION_IDS else "sync"
-    if mode == "batch" and env_id not in LOCOMOTION_IDS:
+        return "batch" if env_id in BATCHED_IDS else "sync"
+    if mode == "batch" and env_id not in BATCHED_IDS:
         raise ValueError(
-            f"vectorization=batch: {env_id} is not a MuJoCo locomotion env reproduced on mujoco.batch; "
-            f"expected one of {', '.join(LOCOMOTION_IDS)} (or vectorization sync or auto)"
+            f"vectorization=batch: {env_id} is not an env torchgrow reproduces in a batch; "
+            f"expected one of {', '.join(BATCHED_IDS)} (or vectorization sync or auto)"
         )
     return mode
 
@@ -207,9 +210,9 @@ class GymBody(Stateful):
         """The body's Gymnasium vector environment of ``batch`` copies (built once per batch size)."""
         if batch not in self._envs:
             if self.mode == "batch":
-                from torchgrow.bodies.gym.locomotion.vector import BatchedVector
+                from torchgrow.bodies.gym.vector import batched_vector
 
-                self._envs[batch] = BatchedVector(self.env_id, batch)
+                self._envs[batch] = batched_vector(self.env_id, batch)
             else:
                 self._envs[batch] = _gymnasium().make_vec(self.env_id, num_envs=batch, vectorization_mode=self.mode)
         return self._envs[batch]
