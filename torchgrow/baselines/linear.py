@@ -60,13 +60,7 @@ def rollout(
     """
     w, b = split(genes.detach().float().cpu(), body)
     p, e = len(w), body.episodes
-    seeds = body.params.reset_seeds
-    env = body.vector(p * e)
-    if body.mode == "sync":
-        obs, _ = env.reset(seed=[seeds[i % e] for i in range(p * e)])
-    else:
-        obs, _ = env.reset(seed=seeds[0])
-    last = np.asarray(obs, dtype=np.float64)
+    env, last = body.reset_vector(p * e)
     ended = np.zeros(p * e, dtype=bool)
     returns = np.zeros(p * e)
     if stats is not None:

@@ -3,8 +3,8 @@
 A network grown on ``body=gym`` is scored on ``episodes`` episodes whose reset
 seeds growth never draws (``torchgrow.bodies.gym.params.held_out_seeds``: growth
 draws below 2**30, these lie above), one episode each, on the body the file
-records (its normalisation statistics included), in Gymnasium's ``sync`` vector
-(``batch`` for a locomotion body grown in ``batch``) so that episode i is exactly
+records (its normalisation statistics included), in the vectorization it records
+(``sync``, or ``batch``, which gives the same episodes) so that episode i is exactly
 ``gymnasium.make(env_id)`` reset with seed i.
 Errors print one line and exit with 2.  docs/gym.md.
 """

@@ -217,6 +217,19 @@ class GymBody(Stateful):
                 self._envs[batch] = _gymnasium().make_vec(self.env_id, num_envs=batch, vectorization_mode=self.mode)
         return self._envs[batch]
 
+    def reset_vector(self, batch: int) -> tuple[Any, np.ndarray]:
+        """The vector of ``batch`` copies, reset: copy i with seed ``i % episodes`` of the body's seeds (5.5).
+
+        ``sync`` and ``batch`` take a seed per copy; the env's own vector (``vector_entry_point``) takes one
+        seed for the whole vector, the first, and draws every copy's start from it. Returns (env, obs).
+        """
+        env, seeds = self.vector(batch), self.params.reset_seeds
+        if self.mode in ("sync", "batch"):
+            obs, _ = env.reset(seed=[seeds[i % len(seeds)] for i in range(batch)])
+        else:
+            obs, _ = env.reset(seed=seeds[0])
+        return env, np.asarray(obs, dtype=np.float64)
+
     # --- the Body protocol ---
 
     @property
@@ -261,18 +274,13 @@ class GymEpisode(Episode):
             self.decoder = CounterDecoder(batch, body.act_low, body.act_high, p.positions)
         else:
             self.decoder = RateDecoder(batch, body.act_low, body.act_high, p.window)
-        self.env = body.vector(batch)
-        seeds = p.reset_seeds
-        if body.mode in ("sync", "batch"):
-            obs, _ = self.env.reset(seed=[seeds[i % len(seeds)] for i in range(batch)])
-        else:  # the env's own vector: one seed for the whole vector (CartPoleVectorEnv draws every start from it)
-            obs, _ = self.env.reset(seed=seeds[0])
+        self.env, obs = body.reset_vector(batch)
         self.returns = np.zeros(batch)
         self.ended = np.zeros(batch, dtype=bool)
         self.lengths = np.zeros(batch, dtype=np.int64)
         self.tick, self.t = 0, 0
         self.actions: list[np.ndarray] = []
-        self.last = np.asarray(obs, dtype=np.float64)
+        self.last = obs
         self._hear(self.last, np.ones(batch, dtype=bool))
         self.done = torch.zeros(batch, dtype=torch.bool)
 
