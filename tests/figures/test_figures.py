@@ -131,8 +131,10 @@ def test_fitness_per_module_marks_discarded_modules_and_the_maximum():
     assert labels == ["best fitness", "discarded module", "maximum 454"]
     hollow = ax.lines[1]
     assert list(hollow.get_xdata()) == [3] and hollow.get_markerfacecolor() == "white"
-    plain = fitness_per_module_figure([2], [10.0])
+    assert ax.get_ylabel() == "best fitness"
+    plain = fitness_per_module_figure([2], [10.0], name="return")
     assert [t.get_text() for t in plain.axes[0].get_legend().get_texts()] == ["best fitness"]
+    assert plain.axes[0].get_ylabel() == "best fitness (return)"
 
 
 def test_graph_draws_every_neuron_and_every_connection_coloured_by_module():

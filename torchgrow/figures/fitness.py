@@ -15,11 +15,13 @@ def fitness_per_module_figure(
     *,
     max_fitness: float | None = None,
     kept: Sequence[bool] | None = None,
+    name: str = "fitness",
 ) -> Figure:
     """Best fitness after each module, labelled with the module plan x:y:z (Figs. 6-3 d, 6-10 d).
 
     ``kept`` marks modules that were frozen in; a discarded one (front placement,
-    below the network's best) is drawn as a hollow point.
+    below the network's best) is drawn as a hollow point. ``name``: what the body's fitness is
+    (``bodies.present.fitness_name``: a legged body's distance, a Gymnasium env's return).
     """
     fig, ax = plt.subplots(figsize=(5, 3.2), dpi=100)
     x = list(range(1, len(fitness) + 1))
@@ -33,7 +35,7 @@ def fitness_per_module_figure(
             ax.set_ylim(0, 1.05 * max_fitness)  # the whole scale, as the thesis plots distance
     ax.set_xticks(x, [":".join(map(str, sizes[:i])) for i in x], fontsize=8)
     ax.set_xlabel("modules")
-    ax.set_ylabel("best fitness (distance)")
+    ax.set_ylabel("best fitness" if name == "fitness" else f"best fitness ({name})")
     ax.legend(fontsize=8, loc="lower right")
     fig.tight_layout()
     return fig

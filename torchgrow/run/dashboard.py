@@ -23,6 +23,7 @@ from matplotlib.figure import Figure
 from torch.utils.tensorboard import SummaryWriter
 from torch.utils.tensorboard.summary import hparams as hparams_summary
 
+from torchgrow.bodies.present import fitness_name
 from torchgrow.config.settings import Stage
 from torchgrow.evolve.es import ESState
 from torchgrow.figures import fitness_per_module_figure, network_graph_figure
@@ -134,13 +135,14 @@ class Dashboard(GrowthObserver):
         self.snapshot = snapshot
         self.writer = SummaryWriter(log_dir=str(log_dir))
         self.max_fitness = max_fitness
+        self.fitness_name = "fitness"
         self.records: list[ModuleRecord] = list(history)
         if not resumed:  # a resumed run's event files hold the config already (checkpoint.rewind_events)
             self.writer.add_text("config", _table(_flatten(config)), 0)
 
     def stage_started(self, index: int, stage: Stage) -> None:
-        """A stage starts: its body's maximum is drawn on the fitness-per-module figure from now on."""
-        self.max_fitness = stage.body.max_fitness
+        """A stage starts: its body's maximum and fitness name are drawn on the fitness-per-module figure."""
+        self.max_fitness, self.fitness_name = stage.body.max_fitness, fitness_name(stage.body)
 
     def module_finished(self, record: ModuleRecord, network: ModularNetwork) -> None:
         """The loop's event: log the module, with the ``snapshot``'s leg trace, filmstrip and gait if one is set."""
@@ -202,6 +204,7 @@ class Dashboard(GrowthObserver):
             [r.best_fitness for r in self.records],
             max_fitness=self.max_fitness,
             kept=[r.kept for r in self.records],
+            name=self.fitness_name,
         )
         self.writer.add_figure("figures/fitness_per_module", fitness, step)
         plan = ":".join(map(str, network.module_sizes)) or "-"

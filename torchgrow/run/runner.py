@@ -285,7 +285,8 @@ def _finish(settings: Settings, result: GrowthState, run_dir: Path, out: TextIO,
     save_figure(fig, run_dir / "legs.png")
     film.shoot(body, network, sim, "film", title)
     sizes, fitness = [m.size for m in result.modules], [m.best_fitness for m in result.modules]
-    save_figure(fitness_per_module_figure(sizes, fitness, max_fitness=result.max_fitness), run_dir / "fitness.png")
+    figure = fitness_per_module_figure(sizes, fitness, max_fitness=result.max_fitness, name=fitness_name(body))
+    save_figure(figure, run_dir / "fitness.png")
     network_file = run_dir / "network.json"
     meta = {"seed": settings.seed, "fitness": float(sim.fitness[0])}
     atomic_write_text(network_file, network_to_json(network, placement=settings.placement.name, body=body, meta=meta))
