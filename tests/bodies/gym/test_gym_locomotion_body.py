@@ -11,7 +11,7 @@ pytest.importorskip("mujoco")
 
 from tests.bodies.gym.candidates import scores  # noqa: E402
 from torchgrow.bodies import make_body  # noqa: E402
-from torchgrow.bodies.gym.locomotion.vector import BatchedVector  # noqa: E402
+from torchgrow.bodies.gym.vector import batched_vector  # noqa: E402
 
 pytestmark = pytest.mark.integration  # MuJoCo physics
 
@@ -43,7 +43,7 @@ def test_auto_resolves_to_batch_for_the_envs_reproduced_and_sync_otherwise():
 
 
 def test_copy_i_starts_where_gymnasium_make_reset_with_its_seed_starts():
-    vec = BatchedVector("HalfCheetah-v5", 3)
+    vec = batched_vector("HalfCheetah-v5", 3)
     obs, _ = vec.reset(seed=[7, 0, 7])
     for i, s in enumerate((7, 0, 7)):
         want, _ = gymnasium.make("HalfCheetah-v5").reset(seed=s)
@@ -53,7 +53,7 @@ def test_copy_i_starts_where_gymnasium_make_reset_with_its_seed_starts():
 
 
 def test_the_batch_flags_truncation_at_the_registrys_limit():
-    vec = BatchedVector("Swimmer-v5", 2)
+    vec = batched_vector("Swimmer-v5", 2)
     vec.reset(seed=[0, 1])
     action = np.zeros((2, 2), dtype=np.float32)
     flags = [bool(vec.step(action)[3].all()) for _ in range(1000)]

@@ -20,7 +20,7 @@ DECODES = ("counter", "rate")
 
 VECTORIZATIONS = ("auto", "sync", "vector_entry_point", "batch")
 """How the batch is built: ``auto`` (``batch`` for the MuJoCo v5 locomotion ids, else ``sync``), Gymnasium's sync
-vector (a seed per copy), the env's own vector entry point (faster), or ``mujoco.batch`` (``locomotion/vector.py``)."""
+vector (a seed per copy), the env's own vector entry point (faster), or ``mujoco.batch`` (``vector.py``)."""
 
 GROWTH_SEEDS = 2**30
 """Episode reset seeds drawn in growth lie in [0, 2**30); the held-out ones (``held_out_seeds``) above."""

@@ -62,6 +62,6 @@ def batched_vector(env_id: str, n: int) -> SeededVector:
     """``n`` copies of ``env_id`` behind the vector API: numpy for the classic-control ids, else ``mujoco.batch``."""
     if env_id in CLASSIC:
         return SeededVector(CLASSIC[env_id](n))
-    from torchgrow.bodies.gym.locomotion.vector import BatchedVector
+    from torchgrow.bodies.gym.locomotion.batched import BatchedLocomotion  # imports MuJoCo
 
-    return BatchedVector(env_id, n)
+    return SeededVector(BatchedLocomotion(env_id, n))
