@@ -12,11 +12,12 @@ from torchgrow.bodies.gym.locomotion.assets import max_episode_steps
 def scalar_square(x: np.ndarray) -> np.ndarray:
     """``x ** 2`` of every element (n,) as numpy squares one scalar, as gymnasium's classic envs do (5.4).
 
-    On one numpy scalar ``**`` calls the C library's ``pow``; on an array numpy squares (``x * x``), which
-    differs in the last bit about once in a thousand draws: enough for a copy's trajectory to leave
-    gymnasium's after a few hundred steps. The array keeps its dtype (float32: ``powf``, as on a float32 scalar).
+    On one numpy scalar ``**`` calls the C library's ``pow``; on an array with a scalar exponent numpy
+    squares (``x * x``), which differs in the last bit about once in a thousand draws: enough for a copy's
+    trajectory to leave gymnasium's after a few hundred steps. An array of exponents takes the ufunc's
+    element-wise ``pow`` (``powf`` for float32, as on a float32 scalar), vectorized; the dtype is kept.
     """
-    return np.array([t**2 for t in x], dtype=x.dtype)
+    return np.power(x, np.full_like(x, 2))
 
 
 class ClassicBatch:
