@@ -26,6 +26,7 @@ from torchgrow.report.physics import (
     bench_lines,
     combined_table,
     equal_evaluations,
+    held_out,
     load_runs,
     replace_block,
     run_table,
@@ -55,6 +56,15 @@ def task_of(compare: Path) -> str:
         return next(csv.DictReader(fh))["task"]
 
 
+def on_drawn_ground(compares: list[Path]) -> str:
+    """The equal-evaluations captions' qualifier where a comparison scores on held-out terrains (5.5)."""
+    for compare in compares:
+        with (compare / "compare.csv").open() as fh:
+            if any(held_out(row) for row in csv.DictReader(fh)):
+                return " on its training terrains (the curves hold no held-out scores)"
+    return ""
+
+
 def ceiling_of(task: str) -> float | None:
     """The kinematic ceiling (m) of the task's body, None for a body without one."""
     return load_task(task).ceiling
@@ -70,8 +80,8 @@ def compare_section(compare: Path, img: Path) -> list[str]:
     curves = compare / "compare_curves.csv"
     if curves.exists():
         lines += [
-            "At equal evaluations: each method's best distance after as many evaluations as growth spent "
-            "in that seed (growth stops by its own patience, before the budget):",
+            f"At equal evaluations: each method's best distance{on_drawn_ground([compare])} after as many "
+            "evaluations as growth spent in that seed (growth stops by its own patience, before the budget):",
             "",
             *equal_evaluations(curves),
             "",
@@ -126,7 +136,8 @@ def main() -> None:
             "",
             *combined_table([c / "compare.csv" for c in compares], ceiling_of(task)),
             "",
-            "At equal evaluations, each method's best distance after as many evaluations as growth spent in that seed:",
+            f"At equal evaluations, each method's best distance{on_drawn_ground(compares)} after as many "
+            "evaluations as growth spent in that seed:",
             "",
             *equal_evaluations([c / "compare_curves.csv" for c in compares]),
             "",

@@ -112,3 +112,15 @@ def test_the_combined_table_gives_each_median_as_a_share_of_the_ceiling(tmp_path
     (tmp_path / "compare.csv").write_text("\n".join(rows) + "\n")
     text = "\n".join(combined_table([tmp_path / "compare.csv"], ceiling=5.0))
     assert "| grow | 2 | 2.500 (2.000-3.000) | 50% |" in text and "| cpg | 1 | 1.000 (1.000-1.000) | 20% |" in text
+
+
+def test_the_combined_table_ranks_a_held_out_task_by_its_held_out_scores(tmp_path: Path) -> None:
+    from torchgrow.report.physics import combined_table
+
+    head = "task,method,seed,budget,evaluations,generations,best_fitness,max_fitness,held_out"
+    rows = [head, "t,grow,0,10,10,1,0.9,n/a,0.5", "t,cpg,0,10,10,1,0.8,n/a,0.6"]
+    (tmp_path / "compare.csv").write_text("\n".join(rows) + "\n")
+    table = combined_table([tmp_path / "compare.csv"], ceiling=1.0)
+    assert table[0].startswith("| method | seeds | final: held-out (m), median (range) |")
+    assert table[2] == "| cpg | 1 | 0.600 (0.600-0.600) | 60% | 0: 0.600 | 10 |"  # drawn best 0.8 unused
+    assert table[3] == "| grow | 1 | 0.500 (0.500-0.500) | 50% | 0: 0.500 | 10 |"

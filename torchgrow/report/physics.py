@@ -166,24 +166,37 @@ def equal_evaluations(curves_csv: Path | list[Path], reference: str = "grow") ->
     return lines
 
 
-def combined_table(compare_csvs: list[Path], ceiling: float | None = None) -> list[str]:
-    """Every method's final best distance over all comparisons (``compare.csv``), median (range), seed by seed.
+def held_out(row: dict) -> bool:
+    """Whether a comparison row was scored on held-out ground (rough terrain, 5.5): its ``held_out`` is set."""
+    return bool(row.get("held_out"))
 
-    A method and seed of a later comparison replace those of an earlier one
-    (a method rerun under a changed config), so each method counts once a seed.
-    ``ceiling``: the body's kinematic ceiling (m), for a column of the median's share of it.
+
+def final_fitness(row: dict) -> float:
+    """A comparison row's final fitness: the held-out score where the task has one (5.5), else the best fitness."""
+    return float(row["held_out"] if held_out(row) else row["best_fitness"])
+
+
+def combined_table(compare_csvs: list[Path], ceiling: float | None = None) -> list[str]:
+    """Every method's final distance over all comparisons (``compare.csv``), median (range), seed by seed.
+
+    The final distance is the held-out score on a task scored on held-out
+    terrains (5.5), else the final best. A method and seed of a later
+    comparison replace those of an earlier one (a method rerun under a changed
+    config), so each method counts once a seed. ``ceiling``: the body's
+    kinematic ceiling (m), for a column of the median's share of it.
     """
     rows = _rows(compare_csvs)
     methods = sorted({m for m, _ in rows})
     share = " median of ceiling |" if ceiling else ""
-    lines = [f"| method | seeds | final best (m), median (range) |{share} per seed | evaluations used, median |"]
+    final = "final: held-out (m)" if any(held_out(r[0]) for r in rows.values()) else "final best (m)"
+    lines = [f"| method | seeds | {final}, median (range) |{share} per seed | evaluations used, median |"]
     lines.append("|---|---|---|---|---|" + ("---|" if ceiling else ""))
     ranked = []
     for m in methods:
         runs = sorted((seed, r[0]) for (mm, seed), r in rows.items() if mm == m)
-        best = [float(r["best_fitness"]) for _, r in runs]
+        best = [final_fitness(r) for _, r in runs]
         evals = [int(r["evaluations"]) for _, r in runs]
-        per_seed = ", ".join(f"{seed}: {float(r['best_fitness']):.3f}" for seed, r in runs)
+        per_seed = ", ".join(f"{seed}: {final_fitness(r):.3f}" for seed, r in runs)
         span = f"{statistics.median(best):.3f} ({min(best):.3f}-{max(best):.3f})"
         if ceiling:
             span += f" | {100 * statistics.median(best) / ceiling:.0f}%"
